@@ -1,0 +1,1 @@
+# Benchmarks: programs that print CSV rows (case, backend, threads, resolution, seconds, error, git).

@@ -1,0 +1,20 @@
+#include "kernels/register.hpp"
+
+#include <memory>
+#include <omp.h>
+
+#include "kernels/radiation/dom_sweep_omp.hpp"
+#include "reference/radiation/registry.hpp"
+
+namespace granrad {
+
+void register_kernels() {
+  register_radiation_model("dom", "openmp", [](const RadiationSetup& s) { return std::make_unique<DomSweepOmp>(s); });
+}
+
+int set_kernel_threads(int n) {
+  if (n > 0) omp_set_num_threads(n);
+  return omp_get_max_threads();
+}
+
+}  // namespace granrad

@@ -1,0 +1,14 @@
+#pragma once
+// The granrad command line (docs/scenes.md, "Running"):
+//   granrad run [SCENE.toml] --out DIR [--kernels reference|openmp] [--threads N] [--quiet]
+//   granrad check SCENE.toml        validate a scene, write nothing
+//   granrad scene                   print the embedded default scene
+// Returns the process exit status: 0 on success, 1 on bad input or a failed solve (one
+// clear message on stderr, no output files), 2 on bad command-line usage.
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace granrad {
+int granrad_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+}

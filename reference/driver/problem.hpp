@@ -1,0 +1,59 @@
+#pragma once
+// Assembly: a validated Scene becomes a Problem holding only what the scene switches on
+// ("model no more than a scene needs"): the mesh, the radiation boundaries, the medium's
+// cell fields, and the radiation model chosen by keyword and backend.
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "reference/mesh/mesh.hpp"
+#include "reference/radiation/boundary.hpp"
+#include "reference/radiation/radiation_model.hpp"
+#include "reference/scene/scene.hpp"
+
+namespace granrad {
+
+struct Problem {
+  Scene scene;
+  Mesh mesh;
+  RadiationBoundaries boundaries;
+  std::vector<double> temperature;  // [K] per cell (medium)
+  std::vector<double> absorption;   // a [1/m] per cell (Eq. 14)
+  std::vector<double> emission;     // E [W/m^3] per cell, 4 a sigma T^4 for the grey medium
+  std::unique_ptr<RadiationModel> radiation;
+};
+
+// The Problem must not move once assembled (the model keeps references), hence unique_ptr.
+// `progress` (may be empty) receives (iteration, residual) from iterative solvers.
+std::unique_ptr<Problem> assemble(const Scene& scene, std::function<void(int, double)> progress = {});
+
+struct WallSummary {
+  BoundaryKind kind;
+  double area = 0;   // [m^2]
+  double q_in = 0;   // mean incident flux [W/m^2] (Eq. 19)
+  double q_out = 0;  // mean leaving flux [W/m^2] (Eq. 20)
+  double q_net = 0;  // mean net flux absorbed by the wall, q_in - q_out [W/m^2]
+  double Q_net = 0;  // net heat absorbed by the wall [W]
+};
+
+// Global energy balance: net absorption of walls and medium must sum to zero.
+struct EnergyBalance {
+  double emitted = 0;       // total emitted power, medium + walls [W]
+  double walls_net = 0;     // sum of Q_net over walls [W]
+  double medium_net = 0;    // net absorption of the medium, sum (a G - E) V [W]
+  double residual = 0;      // walls_net + medium_net [W]
+  double relative = 0;      // residual / emitted [-]
+};
+
+struct RunResult {
+  RadiationStats radiation;
+  std::array<WallSummary, n_sides> walls;
+  EnergyBalance energy;
+  std::string radiation_description;
+};
+
+RunResult solve(Problem& p);
+
+}  // namespace granrad

@@ -1,0 +1,40 @@
+#include "reference/io/output_dir.hpp"
+
+#include <unistd.h>
+
+#include "reference/core/error.hpp"
+
+namespace granrad {
+
+namespace fs = std::filesystem;
+
+OutputDir::OutputDir(const fs::path& target) : target_(fs::absolute(target)) {
+  if (fs::exists(target_) && !fs::is_directory(target_))
+    throw InputError(target.string(), "--out", "exists and is not a directory");
+  const fs::path parent = target_.parent_path();
+  staging_ = parent / ("." + target_.filename().string() + ".granrad-staging-" + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::create_directories(staging_, ec);
+  if (ec) throw InputError(target.string(), "--out", "cannot create the output directory: " + ec.message());
+}
+
+OutputDir::~OutputDir() {
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+}
+
+void OutputDir::commit() {
+  std::error_code ec;
+  if (!fs::exists(target_)) {
+    fs::rename(staging_, target_, ec);
+    if (!ec) { committed_ = true; return; }
+    fs::create_directories(target_, ec);
+  }
+  for (const auto& e : fs::directory_iterator(staging_)) {
+    fs::rename(e.path(), target_ / e.path().filename(), ec);
+    if (ec) throw InputError(target_.string(), "--out", "cannot move " + e.path().filename().string() + " into place: " + ec.message());
+  }
+  committed_ = true;
+}
+
+}  // namespace granrad

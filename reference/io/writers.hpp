@@ -1,0 +1,25 @@
+#pragma once
+// Output files of a run (docs/scenes.md, "Outputs"):
+// - summary.json: walls (per boundary: area, mean q_in, q_net, Q_net), radiation statistics,
+//   the global energy balance;
+// - cells.csv: one row per cell, i,j,k,x,y,z [m], G [W/m^2], absorption [1/m],
+//   emission [W/m^3], T [K];
+// - cells.vtk: legacy-VTK rectilinear grid with the same cell fields (ParaView opens it).
+#include <filesystem>
+#include <string>
+
+#include "reference/driver/problem.hpp"
+
+namespace granrad {
+
+struct RunInfo {
+  std::string backend;
+  int threads = 1;
+  std::string version;
+};
+
+void write_summary_json(const std::filesystem::path& file, const Problem& p, const RunResult& r, const RunInfo& info);
+void write_cells_csv(const std::filesystem::path& file, const Problem& p);
+void write_cells_vtk(const std::filesystem::path& file, const Problem& p);
+
+}  // namespace granrad

@@ -1,0 +1,61 @@
+#pragma once
+// The radiation model family: one interface, one file pair per model (dom, none; p1 later),
+// created through the registry (registry.hpp) by the scene's keyword and the backend.
+//
+// A model solves the RTE of Eq. 14 on the mesh for given cell absorption a [1/m] and
+// emission E [W/m^3] (E = 4 kappa sigma T^4 for a grey gas, Eq. 16 for particles) and gives
+// the incident radiation G [W/m^2] per cell (Eq. 11) and, per boundary face, the incident
+// flux q_in and leaving flux q_out [W/m^2] (Eqs. 19-20).
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "reference/mesh/mesh.hpp"
+#include "reference/radiation/boundary.hpp"
+#include "reference/scene/scene.hpp"
+
+namespace granrad {
+
+struct RadiationStats {
+  std::size_t directions = 0;  // discrete ordinates (0 for models without)
+  int iterations = 0;
+  bool converged = true;
+  double residual = 0;  // last relative change of G
+  double seconds = 0;   // wall time of solve()
+};
+
+// Everything a model needs at construction; the mesh and boundaries outlive the model.
+struct RadiationSetup {
+  const Mesh* mesh = nullptr;
+  const RadiationBoundaries* boundaries = nullptr;
+  DomSpec dom;
+  // Called after each iteration with (iteration, residual), for progress lines.
+  std::function<void(int, double)> progress;
+};
+
+class RadiationModel {
+ public:
+  virtual ~RadiationModel() = default;
+  virtual std::string description() const = 0;
+  // Solve for the current sources; a and E hold one value per cell. Throws SolverError if
+  // the solution is not finite or does not converge within the iteration limit.
+  virtual RadiationStats solve(const std::vector<double>& a, const std::vector<double>& E) = 0;
+
+  const std::vector<double>& G() const { return G_; }                    // [W/m^2] per cell
+  const std::vector<double>& q_in(int side) const { return q_in_[side]; }   // [W/m^2] per face
+  const std::vector<double>& q_out(int side) const { return q_out_[side]; } // [W/m^2] per face
+
+ protected:
+  explicit RadiationModel(const Mesh& mesh) {
+    G_.assign(mesh.cells(), 0.0);
+    for (int s = 0; s < n_sides; ++s) {
+      q_in_[s].assign(mesh.side_faces(s), 0.0);
+      q_out_[s].assign(mesh.side_faces(s), 0.0);
+    }
+  }
+  std::vector<double> G_;
+  std::array<std::vector<double>, n_sides> q_in_, q_out_;
+};
+
+}  // namespace granrad

@@ -1,0 +1,227 @@
+#include "reference/scene/scene.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "reference/core/error.hpp"
+#include "reference/mesh/mesh.hpp"
+#include "reference/radiation/registry.hpp"
+#include "reference/scene/embedded.hpp"
+#include "reference/scene/toml_reader.hpp"
+
+namespace granrad {
+
+namespace {
+
+const char* axis_names[3] = {"x", "y", "z"};
+
+std::string show(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+// A box given by min/max inside the domain (with a relative slack for round-off in the file).
+Box read_box(const TomlTable& t, const Box& domain) {
+  Box b{t.get_vec3("min"), t.get_vec3("max")};
+  for (int a = 0; a < 3; ++a) {
+    const double slack = 1e-12 * (domain.hi[a] - domain.lo[a]);
+    if (!(b.hi[a] > b.lo[a]))
+      t.fail("max", std::string("must exceed min along ") + axis_names[a] + " (" + show(b.lo[a]) +
+                        " >= " + show(b.hi[a]) + ")");
+    if (b.lo[a] < domain.lo[a] - slack || b.hi[a] > domain.hi[a] + slack)
+      t.fail("", std::string("region [") + show(b.lo[a]) + ", " + show(b.hi[a]) + "] along " + axis_names[a] +
+                     " lies outside the domain [" + show(domain.lo[a]) + ", " + show(domain.hi[a]) + "]");
+  }
+  return b;
+}
+
+std::vector<double> read_axis(const TomlTable& ax, double lo, double hi) {
+  const int given = int(ax.has("cells")) + int(ax.has("faces")) + int(ax.has("segments"));
+  if (given != 1) ax.fail("", "give exactly one of 'cells', 'faces' or 'segments'");
+  const double slack = 1e-12 * (hi - lo);
+  if (ax.has("cells")) return uniform_faces(lo, hi, require_at_least(ax, "cells", ax.get_int("cells"), 1));
+  if (ax.has("faces")) {
+    auto f = ax.get_doubles("faces");
+    if (f.size() < 2) ax.fail("faces", "needs at least two face coordinates");
+    for (std::size_t i = 1; i < f.size(); ++i)
+      if (!(f[i] > f[i - 1])) ax.fail("faces", "coordinates must increase strictly (element " + std::to_string(i) + ")");
+    if (std::abs(f.front() - lo) > slack || std::abs(f.back() - hi) > slack)
+      ax.fail("faces", "must start at the domain's min (" + show(lo) + ") and end at its max (" + show(hi) + ")");
+    f.front() = lo;
+    f.back() = hi;
+    return f;
+  }
+  std::vector<AxisSegment> segs;
+  double total = 0;
+  for (const auto& s : ax.get_tables("segments")) {
+    AxisSegment g{require_positive(s, "length", s.get_double("length")),
+                  require_at_least(s, "cells", s.get_int("cells"), 1),
+                  require_positive(s, "grading", s.get_double("grading", 1.0))};
+    s.finish();
+    total += g.length;
+    segs.push_back(g);
+  }
+  if (segs.empty()) ax.fail("segments", "needs at least one segment");
+  if (std::abs(total - (hi - lo)) > 1e-9 * (hi - lo))
+    ax.fail("segments", "lengths add up to " + show(total) + " m, the domain is " + show(hi - lo) + " m");
+  auto f = graded_faces(lo, segs);
+  f.back() = hi;
+  return f;
+}
+
+BoundarySpec read_boundary(const TomlTable& t, int side, const Box& domain) {
+  BoundarySpec b;
+  const std::string type = t.get_string("type");
+  require_choice(t, "type", type, {"wall", "symmetry"});
+  if (type == "symmetry") {
+    b.kind = BoundaryKind::symmetry;
+    t.finish();
+    return b;
+  }
+  b.kind = BoundaryKind::wall;
+  b.temperature = require_nonnegative(t, "temperature", t.get_double("temperature"));
+  b.emissivity = require_emissivity(t, "emissivity", t.get_double("emissivity"));
+  if (t.has("patch")) {
+    for (const auto& p : t.get_tables("patch")) {
+      WallPatch w{read_box(p, domain), require_nonnegative(p, "temperature", p.get_double("temperature")),
+                  require_emissivity(p, "emissivity", p.get_double("emissivity", b.emissivity))};
+      // A patch is a rectangle on its wall: flat along the wall's axis, at the wall.
+      const int a = side_axis(side);
+      w.box.lo[a] = domain.lo[a];
+      w.box.hi[a] = domain.hi[a];
+      p.finish();
+      b.patches.push_back(w);
+    }
+  }
+  t.finish();
+  return b;
+}
+
+void read_dom(const TomlTable& r, DomSpec& d) {
+  d.quadrature = r.get_string("quadrature", d.quadrature);
+  require_choice(r, "quadrature", d.quadrature, {"fvdom", "levelsymmetric"});
+  if (d.quadrature == "fvdom") {
+    d.n_theta = require_at_least(r, "n_theta", r.get_int("n_theta", d.n_theta), 2);
+    if (d.n_theta % 2) r.fail("n_theta", "must be even (so that the polar bands split at the equator)");
+    d.n_phi = require_at_least(r, "n_phi", r.get_int("n_phi", d.n_phi), 1);
+    const std::string ax = r.get_string("polar_axis", "z");
+    require_choice(r, "polar_axis", ax, {"x", "y", "z"});
+    d.polar_axis = ax == "x" ? 0 : ax == "y" ? 1 : 2;
+  } else {
+    d.sn_order = r.get_int("order", d.sn_order);
+    if (d.sn_order != 2 && d.sn_order != 4 && d.sn_order != 6 && d.sn_order != 8)
+      r.fail("order", "level-symmetric order must be 2, 4, 6 or 8, got " + std::to_string(d.sn_order));
+  }
+  d.scheme = r.get_string("scheme", d.scheme);
+  require_choice(r, "scheme", d.scheme, {"step"});
+  d.tolerance = require_positive(r, "tolerance", r.get_double("tolerance", d.tolerance));
+  d.max_iterations = require_at_least(r, "max_iterations", r.get_int("max_iterations", d.max_iterations), 1);
+}
+
+Scene parse_table(const toml::table& root, const std::string& source) {
+  TomlTable top(root, source, "");
+  Scene s;
+  s.source = source;
+  s.title = top.get_string("title", "");
+
+  {
+    auto d = top.get_table("domain");
+    s.domain.lo = d.get_vec3("min");
+    s.domain.hi = d.get_vec3("max");
+    for (int a = 0; a < 3; ++a)
+      if (!(s.domain.hi[a] > s.domain.lo[a]))
+        d.fail("max", std::string("must exceed min along ") + axis_names[a]);
+    d.finish();
+  }
+  {
+    auto m = top.get_table("mesh");
+    std::array<int, 3> cells{0, 0, 0};
+    bool all_axes = true;
+    for (int a = 0; a < 3; ++a) all_axes = all_axes && m.has(axis_names[a]);
+    if (m.has("cells") && !all_axes) {
+      auto c = m.get_ints("cells");
+      if (c.size() != 3) m.fail("cells", "must be [nx, ny, nz]");
+      for (int a = 0; a < 3; ++a) cells[a] = require_at_least(m, "cells", c[a], 1);
+    }
+    for (int a = 0; a < 3; ++a) {
+      if (m.has(axis_names[a])) {
+        auto ax = m.get_table(axis_names[a]);
+        s.faces[a] = read_axis(ax, s.domain.lo[a], s.domain.hi[a]);
+        ax.finish();
+      } else if (cells[a] > 0) {
+        s.faces[a] = uniform_faces(s.domain.lo[a], s.domain.hi[a], cells[a]);
+      } else {
+        m.fail(axis_names[a], "missing: give mesh.cells = [nx, ny, nz] or a [mesh." + std::string(axis_names[a]) + "] table");
+      }
+    }
+    m.finish();  // with all three axis tables given, mesh.cells is unused: an error
+  }
+  {
+    auto b = top.get_table("boundaries");
+    for (int side = 0; side < n_sides; ++side) {
+      auto t = b.get_table(side_name(side));
+      s.boundaries[side] = read_boundary(t, side, s.domain);
+    }
+    b.finish();
+  }
+  if (top.has("medium")) {
+    auto m = top.get_table("medium");
+    s.medium.absorption = require_nonnegative(m, "absorption", m.get_double("absorption", 0.0));
+    s.medium.temperature = require_nonnegative(m, "temperature", m.get_double("temperature", 0.0));
+    if (m.has("region")) {
+      for (const auto& r : m.get_tables("region")) {
+        MediumRegion g{read_box(r, s.domain), require_nonnegative(r, "absorption", r.get_double("absorption")),
+                       require_nonnegative(r, "temperature", r.get_double("temperature"))};
+        r.finish();
+        s.medium.regions.push_back(g);
+      }
+    }
+    m.finish();
+  }
+  if (top.has("radiation")) {
+    auto r = top.get_table("radiation");
+    s.radiation_model = r.get_string("model");
+    require_choice(r, "model", s.radiation_model, radiation_model_names());
+    if (s.radiation_model == "dom") read_dom(r, s.dom);
+    r.finish();  // options of a model not chosen are unused keys
+  }
+  if (top.has("kernels")) {
+    auto k = top.get_table("kernels");
+    s.backend = k.get_string("backend", s.backend);
+    require_choice(k, "backend", s.backend, backend_names());
+    s.threads = require_at_least(k, "threads", k.get_int("threads", 0), 0);
+    k.finish();
+  }
+  top.finish();
+  return s;
+}
+
+}  // namespace
+
+Scene parse_scene_text(const std::string& text, const std::string& source_name) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw InputError(source_name, "",
+                     "TOML syntax error at line " + std::to_string(b.line) + ", column " +
+                         std::to_string(b.column) + ": " + std::string(e.description()));
+  }
+  return parse_table(root, source_name);
+}
+
+Scene load_scene_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open the scene file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_scene_text(ss.str(), path);
+}
+
+Scene default_scene() { return parse_scene_text(default_scene_text(), default_scene_name); }
+
+}  // namespace granrad

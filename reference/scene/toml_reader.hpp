@@ -1,0 +1,59 @@
+#pragma once
+// Strict reading of TOML tables for scene files: every value is type-checked and finite,
+// every key that is read is recorded, and finish() rejects the keys nobody read (an unused
+// scene key is an error, never silently ignored). Errors are InputError naming the file
+// and the full dotted key.
+#include <array>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace granrad {
+
+class TomlTable {
+ public:
+  TomlTable(const toml::table& table, std::string file, std::string path);
+
+  const std::string& file() const { return file_; }
+  std::string key_path(const std::string& key) const;  // "boundaries.xmin.emissivity"
+  bool has(const std::string& key) const;
+
+  double get_double(const std::string& key) const;  // required, finite (integers accepted)
+  double get_double(const std::string& key, double fallback) const;
+  int get_int(const std::string& key) const;
+  int get_int(const std::string& key, int fallback) const;
+  bool get_bool(const std::string& key, bool fallback) const;
+  std::string get_string(const std::string& key) const;
+  std::string get_string(const std::string& key, const std::string& fallback) const;
+  std::vector<double> get_doubles(const std::string& key) const;  // array of finite numbers
+  std::vector<int> get_ints(const std::string& key) const;
+  std::array<double, 3> get_vec3(const std::string& key) const;
+  TomlTable get_table(const std::string& key) const;
+  std::vector<TomlTable> get_tables(const std::string& key) const;  // array of tables
+
+  // Throws for the first key of this table that was never read.
+  void finish() const;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
+
+ private:
+  const toml::node& node(const std::string& key) const;
+  const toml::table* table_;
+  std::string file_, path_;
+  std::shared_ptr<std::set<std::string>> used_;
+};
+
+// Value checks with the standard messages.
+double require_positive(const TomlTable& t, const std::string& key, double v);     // v > 0
+double require_nonnegative(const TomlTable& t, const std::string& key, double v);  // v >= 0
+double require_emissivity(const TomlTable& t, const std::string& key, double v);   // 0 < v <= 1
+int require_at_least(const TomlTable& t, const std::string& key, int v, int lo);
+// The choice must be one of `valid`; the message lists them.
+const std::string& require_choice(const TomlTable& t, const std::string& key, const std::string& v,
+                                  const std::vector<std::string>& valid);
+
+}  // namespace granrad

@@ -1,4 +1,5 @@
-# Verification suite: Catch2 v2 tests registered with CTest, one helper to add a test.
+# Verification suite: Catch2 v2 tests registered with CTest through one helper.
+# Each test links the whole library (reference, kernels, cli) and GSL for exact solutions.
 add_library(granrad_test_main STATIC test_main.cpp)
 target_link_libraries(granrad_test_main PUBLIC Catch2::Catch2)
 
@@ -9,4 +10,11 @@ function(granrad_add_test name)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
-granrad_add_test(test_smoke smoke_test.cpp)
+granrad_add_test(test_mesh mesh/mesh_test.cpp)
+granrad_add_test(test_scene scene/scene_test.cpp)
+granrad_add_test(test_cli scene/cli_test.cpp)
+granrad_add_test(test_quadrature radiation/quadrature_test.cpp)
+granrad_add_test(test_energy radiation/energy_test.cpp)
+granrad_add_test(test_permutation radiation/permutation_test.cpp)
+granrad_add_test(test_slabs cases/slab_test.cpp)
+granrad_add_test(test_equivalence equivalence/dom_equivalence_test.cpp)

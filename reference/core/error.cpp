@@ -5,8 +5,9 @@ namespace granrad {
 namespace {
 std::string format_input(const std::string& file, const std::string& key, const std::string& problem) {
   std::string s = file;
-  if (!key.empty()) s += ": key '" + key + "'";
-  return s + ": " + problem;
+  if (!key.empty()) s.append(": key '").append(key).append("'");
+  s.append(": ").append(problem);
+  return s;
 }
 }  // namespace
 

@@ -1,3 +1,57 @@
-// placeholder: to be written
+// Reference and kernels stay equal (issue 2, item 5): the OpenMP DOM kernel gives the
+// reference's G and wall fluxes to 1e-12 relative on the same scenes, for 1 and 2 threads,
+// and is deterministic at a fixed thread count. (By construction it is bitwise equal: the
+// same per-cell formula and the same direction order in every sum; the 1e-12 bound is the
+// issue's contract, leaving room for future kernels that reorder sums.)
 #include <catch2/catch.hpp>
-TEST_CASE("placeholder", "[.]") {}
+
+#include "reference/scene/scene.hpp"
+#include "verification/support/box_scene.hpp"
+#include "verification/support/run.hpp"
+
+using namespace granrad;
+using namespace granrad::testing;
+
+namespace {
+
+double max_rel_diff(const std::vector<double>& a, const std::vector<double>& b) {
+  REQUIRE(a.size() == b.size());
+  double scale = 0, d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    scale = std::max(scale, std::abs(a[i]));
+    d = std::max(d, std::abs(a[i] - b[i]));
+  }
+  return scale > 0 ? d / scale : d;
+}
+
+Scene scene_named(const std::string& name) {
+  if (name == "default") return default_scene();
+  if (name == "irregular-fvdom") return irregular_box(fvdom(4, 3, 2, 1e-10));
+  if (name == "irregular-sn8") return irregular_box(sn(8, 1e-10), false);
+  if (name == "irregular-axis-y") return irregular_box(fvdom(6, 4, 1, 1e-10));
+  return slab_scene(1.0, 50, 1.0, 500, wall(300, 0.5), wall(900, 0.8), fvdom(8, 6, 2, 1e-10));
+}
+
+}  // namespace
+
+TEST_CASE("openmp DOM kernel equals the reference", "[equivalence]") {
+  const std::string name = GENERATE("default", "irregular-fvdom", "irregular-sn8", "irregular-axis-y", "slab");
+  const int threads = GENERATE(1, 2);
+  INFO(name << ", " << threads << " thread(s)");
+  auto ref = run(scene_named(name), "reference");
+  auto omp = run(scene_named(name), "openmp", threads);
+  CHECK(omp.result.radiation.iterations == ref.result.radiation.iterations);
+  CHECK(max_rel_diff(ref.problem->radiation->G(), omp.problem->radiation->G()) <= 1e-12);
+  for (int side = 0; side < n_sides; ++side) {
+    CHECK(max_rel_diff(ref.problem->radiation->q_in(side), omp.problem->radiation->q_in(side)) <= 1e-12);
+    CHECK(max_rel_diff(ref.problem->radiation->q_out(side), omp.problem->radiation->q_out(side)) <= 1e-12);
+  }
+  CHECK(omp.result.energy.residual == Approx(ref.result.energy.residual).margin(1e-12 * ref.result.energy.emitted));
+}
+
+TEST_CASE("openmp DOM kernel is deterministic at a fixed thread count", "[equivalence]") {
+  auto a = run(irregular_box(fvdom(4, 3, 2, 1e-10)), "openmp", 2);
+  auto b = run(irregular_box(fvdom(4, 3, 2, 1e-10)), "openmp", 2);
+  CHECK(a.problem->radiation->G() == b.problem->radiation->G());  // bitwise
+  for (int side = 0; side < n_sides; ++side) CHECK(a.problem->radiation->q_in(side) == b.problem->radiation->q_in(side));
+}

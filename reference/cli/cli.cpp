@@ -88,6 +88,11 @@ int granrad_main(const std::vector<std::string>& args, std::ostream& out, std::o
 
   std::vector<std::string> rev(args.rbegin(), args.rend());
   if (!rev.empty()) rev.pop_back();  // program name
+  if (!rev.empty() && !rev.back().empty() && rev.back()[0] != '-' && rev.back() != "run" && rev.back() != "check" &&
+      rev.back() != "scene") {
+    err << "granrad: unknown subcommand '" << rev.back() << "'; valid: run, check, scene (see granrad --help)\n";
+    return 2;
+  }
   try {
     app.parse(rev);
   } catch (const CLI::CallForHelp&) {

@@ -8,10 +8,22 @@ namespace granrad {
 
 namespace fs = std::filesystem;
 
-OutputDir::OutputDir(const fs::path& target) : target_(fs::absolute(target)) {
+namespace {
+// Absolute, without "." or ".." and without a trailing separator ("out/" names "out").
+fs::path normalised(const fs::path& p) {
+  fs::path t = fs::absolute(p).lexically_normal();
+  if (t.filename().empty() && t != t.root_path()) t = t.parent_path();
+  return t;
+}
+}  // namespace
+
+OutputDir::OutputDir(const fs::path& target) : target_(normalised(target)) {
   if (fs::exists(target_) && !fs::is_directory(target_))
     throw InputError(target.string(), "--out", "exists and is not a directory");
-  const fs::path parent = target_.parent_path();
+  // Stage in the nearest existing ancestor, so that a failed run creates no directory at all;
+  // missing parents of the target are created by commit().
+  fs::path parent = target_.parent_path();
+  while (!fs::exists(parent) && parent != parent.parent_path()) parent = parent.parent_path();
   staging_ = parent / ("." + target_.filename().string() + ".granrad-staging-" + std::to_string(::getpid()));
   std::error_code ec;
   fs::create_directories(staging_, ec);
@@ -26,6 +38,7 @@ OutputDir::~OutputDir() {
 void OutputDir::commit() {
   std::error_code ec;
   if (!fs::exists(target_)) {
+    fs::create_directories(target_.parent_path(), ec);
     fs::rename(staging_, target_, ec);
     if (!ec) { committed_ = true; return; }
     fs::create_directories(target_, ec);

@@ -38,11 +38,22 @@ Box read_box(const TomlTable& t, const Box& domain) {
   return b;
 }
 
+// Generated faces must increase strictly: a cell count too large for the extent, or an extreme
+// grading, can leave cells of zero width after round-off.
+std::vector<double> require_increasing(const TomlTable& t, const std::string& key, std::vector<double> f) {
+  for (std::size_t i = 1; i < f.size(); ++i)
+    if (!(f[i] > f[i - 1]))
+      t.fail(key, "face coordinates must increase strictly, but cell " + std::to_string(i - 1) +
+                      " has zero width after round-off (too many cells or too extreme a grading)");
+  return f;
+}
+
 std::vector<double> read_axis(const TomlTable& ax, double lo, double hi) {
   const int given = int(ax.has("cells")) + int(ax.has("faces")) + int(ax.has("segments"));
   if (given != 1) ax.fail("", "give exactly one of 'cells', 'faces' or 'segments'");
   const double slack = 1e-12 * (hi - lo);
-  if (ax.has("cells")) return uniform_faces(lo, hi, require_at_least(ax, "cells", ax.get_int("cells"), 1));
+  if (ax.has("cells"))
+    return require_increasing(ax, "cells", uniform_faces(lo, hi, require_at_least(ax, "cells", ax.get_int("cells"), 1)));
   if (ax.has("faces")) {
     auto f = ax.get_doubles("faces");
     if (f.size() < 2) ax.fail("faces", "needs at least two face coordinates");
@@ -69,7 +80,7 @@ std::vector<double> read_axis(const TomlTable& ax, double lo, double hi) {
     ax.fail("segments", "lengths add up to " + show(total) + " m, the domain is " + show(hi - lo) + " m");
   auto f = graded_faces(lo, segs);
   f.back() = hi;
-  return f;
+  return require_increasing(ax, "segments", std::move(f));
 }
 
 BoundarySpec read_boundary(const TomlTable& t, int side, const Box& domain) {
@@ -152,7 +163,7 @@ Scene parse_table(const toml::table& root, const std::string& source) {
         s.faces[a] = read_axis(ax, s.domain.lo[a], s.domain.hi[a]);
         ax.finish();
       } else if (cells[a] > 0) {
-        s.faces[a] = uniform_faces(s.domain.lo[a], s.domain.hi[a], cells[a]);
+        s.faces[a] = require_increasing(m, "cells", uniform_faces(s.domain.lo[a], s.domain.hi[a], cells[a]));
       } else {
         m.fail(axis_names[a], "missing: give mesh.cells = [nx, ny, nz] or a [mesh." + std::string(axis_names[a]) + "] table");
       }

@@ -113,7 +113,10 @@ std::vector<int> TomlTable::get_ints(const std::string& key) const {
   for (std::size_t i = 0; i < a->size(); ++i) {
     auto e = a->get(i)->as_integer();
     if (!e) fail(key, "element " + std::to_string(i) + " must be an integer, got " + type_name(*a->get(i)));
-    v.push_back(int(e->get()));
+    const long long x = e->get();
+    if (x < -1000000000LL || x > 1000000000LL)
+      fail(key, "element " + std::to_string(i) + ": integer out of range: " + std::to_string(x));
+    v.push_back(int(x));
   }
   return v;
 }

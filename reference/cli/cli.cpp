@@ -79,7 +79,7 @@ int granrad_main(const std::vector<std::string>& args, std::ostream& out, std::o
   run_cmd->add_option("--out", out_dir, "output directory (created if missing)")->required();
   run_cmd->add_option("--kernels", kernels, "backend: reference or openmp (overrides the scene)")
       ->check(CLI::IsMember({"reference", "openmp"}));
-  run_cmd->add_option("--threads", threads, "OpenMP threads for the openmp backend")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--threads", threads, "OpenMP threads for the openmp backend")->check(CLI::Range(1, 256));
   run_cmd->add_flag("--quiet,-q", quiet, "print nothing on success");
   std::string check_file;
   auto* check_cmd = app.add_subcommand("check", "validate a scene file and write nothing");

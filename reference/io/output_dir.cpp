@@ -24,7 +24,9 @@ OutputDir::OutputDir(const fs::path& target) : target_(normalised(target)) {
   // missing parents of the target are created by commit().
   fs::path parent = target_.parent_path();
   while (!fs::exists(parent) && parent != parent.parent_path()) parent = parent.parent_path();
-  staging_ = parent / ("." + target_.filename().string() + ".granrad-staging-" + std::to_string(::getpid()));
+  std::string name = ".";
+  name.append(target_.filename().string()).append(".granrad-staging-").append(std::to_string(::getpid()));
+  staging_ = parent / name;
   std::error_code ec;
   fs::create_directories(staging_, ec);
   if (ec) throw InputError(target.string(), "--out", "cannot create the output directory: " + ec.message());

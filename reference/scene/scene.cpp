@@ -48,12 +48,23 @@ std::vector<double> require_increasing(const TomlTable& t, const std::string& ke
   return f;
 }
 
+// Sizes a 2-core, 24 GiB machine can hold: the DOM stores 8 bytes per cell and direction
+// (48 directions: 384 bytes per cell), so 1e8 cells is already ~40 GB.
+constexpr int max_axis_cells = 1000000;
+constexpr double max_total_cells = 1e8;
+
+int axis_cells(const TomlTable& t, const std::string& key, int n) {
+  require_at_least(t, key, n, 1);
+  if (n > max_axis_cells) t.fail(key, "at most " + std::to_string(max_axis_cells) + " cells per axis, got " + std::to_string(n));
+  return n;
+}
+
 std::vector<double> read_axis(const TomlTable& ax, double lo, double hi) {
   const int given = int(ax.has("cells")) + int(ax.has("faces")) + int(ax.has("segments"));
   if (given != 1) ax.fail("", "give exactly one of 'cells', 'faces' or 'segments'");
   const double slack = 1e-12 * (hi - lo);
   if (ax.has("cells"))
-    return require_increasing(ax, "cells", uniform_faces(lo, hi, require_at_least(ax, "cells", ax.get_int("cells"), 1)));
+    return require_increasing(ax, "cells", uniform_faces(lo, hi, axis_cells(ax, "cells", ax.get_int("cells"))));
   if (ax.has("faces")) {
     auto f = ax.get_doubles("faces");
     if (f.size() < 2) ax.fail("faces", "needs at least two face coordinates");
@@ -69,7 +80,7 @@ std::vector<double> read_axis(const TomlTable& ax, double lo, double hi) {
   double total = 0;
   for (const auto& s : ax.get_tables("segments")) {
     AxisSegment g{require_positive(s, "length", s.get_double("length")),
-                  require_at_least(s, "cells", s.get_int("cells"), 1),
+                  axis_cells(s, "cells", s.get_int("cells")),
                   require_positive(s, "grading", s.get_double("grading", 1.0))};
     s.finish();
     total += g.length;
@@ -155,7 +166,7 @@ Scene parse_table(const toml::table& root, const std::string& source) {
     if (m.has("cells") && !all_axes) {
       auto c = m.get_ints("cells");
       if (c.size() != 3) m.fail("cells", "must be [nx, ny, nz]");
-      for (int a = 0; a < 3; ++a) cells[a] = require_at_least(m, "cells", c[a], 1);
+      for (int a = 0; a < 3; ++a) cells[a] = axis_cells(m, "cells", c[a]);
     }
     for (int a = 0; a < 3; ++a) {
       if (m.has(axis_names[a])) {
@@ -169,6 +180,8 @@ Scene parse_table(const toml::table& root, const std::string& source) {
       }
     }
     m.finish();  // with all three axis tables given, mesh.cells is unused: an error
+    const double total = double(s.faces[0].size() - 1) * double(s.faces[1].size() - 1) * double(s.faces[2].size() - 1);
+    if (total > max_total_cells) m.fail("", "too many cells: " + show(total) + " (at most " + show(max_total_cells) + ")");
   }
   {
     auto b = top.get_table("boundaries");
@@ -204,6 +217,7 @@ Scene parse_table(const toml::table& root, const std::string& source) {
     s.backend = k.get_string("backend", s.backend);
     require_choice(k, "backend", s.backend, backend_names());
     s.threads = require_at_least(k, "threads", k.get_int("threads", 0), 0);
+    if (s.threads > 256) k.fail("threads", "at most 256, got " + std::to_string(s.threads));
     k.finish();
   }
   top.finish();

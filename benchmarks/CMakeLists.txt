@@ -8,3 +8,4 @@ endfunction()
 
 granrad_add_benchmark(dom_sweep_bench dom_sweep_bench.cpp)
 granrad_add_benchmark(dom_study dom_study.cpp)
+target_link_libraries(dom_study PRIVATE GSL::gsl)

@@ -48,6 +48,8 @@ add_library(granrad_reference STATIC
   reference/radiation/registry.cpp
   reference/radiation/none.cpp
   reference/radiation/dom_sweep.cpp
+  reference/particles/shell_conduction.cpp
+  reference/coupling/sphere_box.cpp
   reference/driver/problem.cpp
   reference/io/output_dir.cpp
   reference/io/writers.cpp
@@ -63,6 +65,7 @@ target_link_libraries(granrad_reference PUBLIC Eigen3::Eigen tomlplusplus::tomlp
 add_library(granrad_kernels STATIC
   kernels/register.cpp
   kernels/radiation/dom_sweep_omp.cpp
+  kernels/particles/shell_conduction_omp.cpp
 )
 add_library(granrad::kernels ALIAS granrad_kernels)
 target_link_libraries(granrad_kernels PUBLIC granrad::reference OpenMP::OpenMP_CXX)

@@ -25,7 +25,12 @@
 // satisfies sum_i rho c V_i (T_i' - T_i) = dt Q_eff to round-off (energy test).
 //
 // Extrapolated surface temperature (reported beside T_p): T_s = T_{N-1} + Q_eff / C_s with
-// the half-shell conductance C_s = 4 pi k_{N-1} / (1/r_{N-1} - 1/R).
+// the half-shell conductance C_s = 4 pi k_{N-1} / (1/r_{N-1} - 1/R), k_{N-1} = k_p(T_{N-1}) of the
+// temperatures passed in (those after the step).
+//
+// The per-particle arithmetic lives once in shell_formulas.hpp (the kernels call the same
+// function). Preconditions of step: dt > 0 (checked, std::invalid_argument), R > 0, H >= 0 and
+// k_p(T) > 0 at the temperatures met (not checked per particle).
 // Units: T [K], R [m], Q [W], H [W/K], dt [s].
 #include <cstddef>
 #include <vector>
@@ -38,6 +43,8 @@ enum class TimeScheme { backward_euler, crank_nicolson };
 
 class ShellConduction {
  public:
+  // Throws std::invalid_argument for n_shell < 1, density or heat capacity not positive, or an
+  // empty or non-finite conductivity polynomial.
   ShellConduction(const Material& material, int n_shell, TimeScheme scheme);
   virtual ~ShellConduction() = default;
 
@@ -60,6 +67,9 @@ class ShellConduction {
   int n_shell_;
   double theta_;
   std::vector<double> scratch_;  // 4 n_shell doubles for the Thomas algorithm (reference)
+
+  // Throws std::invalid_argument unless dt is positive and finite (every step() calls it).
+  void check_step(double dt) const;
 };
 
 }  // namespace granrad

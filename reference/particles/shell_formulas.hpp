@@ -1,0 +1,110 @@
+#pragma once
+// The arithmetic of the particle shell conduction (shell_conduction.hpp), once, for the
+// reference and the kernels alike (kernels change loops and threading, never these formulas).
+//
+// Geometry in units of dr = R/N: node i at x_i = i + 1/2, interfaces at i and i + 1.
+//   V_i = 4 pi/3 ((i+1)^3 - i^3) dr^3 = 4 pi/3 (3 i^2 + 3 i + 1) dr^3   (integer bracket: exact)
+//   1/C_i = (1/r_i - 1/r_{i+1/2})/(4 pi k_i) + (1/r_{i+1/2} - 1/r_{i+1})/(4 pi k_{i+1})
+//         = [g_i/k_i + h_i/k_{i+1}] / (4 pi dr),
+//   g_i = 1/(i+1/2) - 1/(i+1) = 1/(2 (i+1/2)(i+1)),  h_i = 1/(i+1) - 1/(i+3/2) = 1/(2 (i+1)(i+3/2))
+// (C_i couples node i and node i+1; the bracket differences are evaluated in closed form, which
+// avoids the cancellation of 1/r_i - 1/r_{i+1/2} for large i).
+//
+// Theta scheme (shell_conduction.hpp) written for the increment dT = T' - T, which is the same
+// equation: with F_i(T) the net inflow of shell i (conduction + Q0 - H T_p for the outermost),
+// linear in T, F_i(T') = F_i(T) + L_i(dT) with L_i the homogeneous part (conduction - H dT_p), so
+//   (m_i/dt) dT_i - theta L_i(dT) = F_i(T),   m_i = rho c V_i.
+// Tridiagonal, symmetric: diagonal b_i = m_i/dt + theta (C_{i-1} + C_i) [+ theta H, outermost],
+// off-diagonal e_i = -theta C_i between i and i+1; strictly diagonally dominant for dt > 0, so
+// the Thomas algorithm needs no pivoting. The increment form keeps the solve's round-off
+// relative to dT rather than to T (the energy balance is then closed to round-off of the
+// increments), and T' = T + dT.
+// Q_eff = Q0 - H (T_p + theta dT_p) = Q0 - H (theta T_p' + (1 - theta) T_p).
+#include <cstddef>
+
+#include "reference/core/constants.hpp"
+#include "reference/particles/material.hpp"
+
+namespace granrad::shell {
+
+// Number of scratch doubles step_particle needs for n shells.
+inline constexpr std::size_t scratch_size(int n) { return 4 * std::size_t(n); }
+
+// Volume of shell i [m^3] with thickness dr [m].
+inline double shell_volume(int i, double dr) {
+  const double j = i;
+  return 4.0 * pi / 3.0 * (3.0 * j * j + 3.0 * j + 1.0) * dr * dr * dr;
+}
+
+// Conductance between nodes i and i+1 [W/K] (exact steady spherical shell, split at the
+// interface (i+1) dr), k_i, k_ip1 the conductivities of the two shells [W/(m K)].
+inline double shell_conductance(int i, double dr, double k_i, double k_ip1) {
+  const double x = i + 0.5, y = i + 1.0, z = i + 1.5;
+  const double g = 0.5 / (x * y), h = 0.5 / (y * z);
+  return 4.0 * pi * dr / (g / k_i + h / k_ip1);
+}
+
+// Half-shell conductance from the outermost node r_{N-1} to the surface R [W/K]:
+// C_s = 4 pi k / (1/r_{N-1} - 1/R) = 4 pi k dr / (1/(N - 1/2) - 1/N).
+inline double surface_conductance(int n, double dr, double k_outer) {
+  const double x = n - 0.5, y = n;
+  return 4.0 * pi * dr * k_outer / (0.5 / (x * y));
+}
+
+// Advance one particle by dt: T (n temperatures, 0 = centre) is overwritten by T'. rho_c [J/(m^3 K)],
+// k the conductivity (evaluated at the start-of-step temperatures, lagged), theta in (0, 1], R [m],
+// Q0 [W], H [W/K] >= 0, dt [s] > 0. scratch: scratch_size(n) doubles (contents irrelevant).
+// Returns Q_eff [W].
+inline double step_particle(int n, double theta, double rho_c, const Conductivity& k, double dt, double R, double Q0,
+                            double H, double* T, double* scratch) {
+  const double dr = R / n;
+  double* C = scratch;          // C[i], i = 0..n-2: conductance between i and i+1
+  double* b = scratch + n;      // diagonal, then the Thomas pivots w_i
+  double* d = scratch + 2 * n;  // right-hand side F_i(T), then d'_i, then dT_i
+  double* c = scratch + 3 * n;  // c'_i = e_i / w_i
+  // Conductances from the lagged k(T).
+  double k_i = k(T[0]);
+  for (int i = 0; i + 1 < n; ++i) {
+    const double k_next = k(T[i + 1]);
+    C[i] = shell_conductance(i, dr, k_i, k_next);
+    k_i = k_next;
+  }
+  // Assemble: b_i, F_i(T).
+  for (int i = 0; i < n; ++i) {
+    double diag = rho_c * shell_volume(i, dr) / dt;
+    double F = 0.0;
+    if (i > 0) {
+      diag += theta * C[i - 1];
+      F += C[i - 1] * (T[i - 1] - T[i]);
+    }
+    if (i + 1 < n) {
+      diag += theta * C[i];
+      F += C[i] * (T[i + 1] - T[i]);
+    }
+    if (i + 1 == n) {
+      diag += theta * H;
+      F += Q0 - H * T[i];
+    }
+    b[i] = diag;
+    d[i] = F;
+  }
+  // Thomas forward elimination, e_i = -theta C_i.
+  for (int i = 0; i < n; ++i) {
+    double w = b[i];
+    double rhs = d[i];
+    if (i > 0) {
+      const double e = -theta * C[i - 1];
+      w -= e * c[i - 1];
+      rhs -= e * d[i - 1];
+    }
+    d[i] = rhs / w;
+    if (i + 1 < n) c[i] = -theta * C[i] / w;
+  }
+  // Back substitution: d becomes dT.
+  for (int i = n - 2; i >= 0; --i) d[i] -= c[i] * d[i + 1];
+  const double Qeff = Q0 - H * (T[n - 1] + theta * d[n - 1]);
+  for (int i = 0; i < n; ++i) T[i] += d[i];
+  return Qeff;
+}
+
+}  // namespace granrad::shell

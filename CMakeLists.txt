@@ -48,9 +48,13 @@ add_library(granrad_reference STATIC
   reference/radiation/registry.cpp
   reference/radiation/none.cpp
   reference/radiation/dom_sweep.cpp
+  reference/particles/particle_set.cpp
   reference/particles/shell_conduction.cpp
+  reference/particles/shell_registry.cpp
   reference/coupling/sphere_box.cpp
+  reference/coupling/particle_coupling.cpp
   reference/driver/problem.cpp
+  reference/driver/transient.cpp
   reference/io/output_dir.cpp
   reference/io/writers.cpp
 

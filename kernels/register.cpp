@@ -3,13 +3,18 @@
 #include <memory>
 #include <omp.h>
 
+#include "kernels/particles/shell_conduction_omp.hpp"
 #include "kernels/radiation/dom_sweep_omp.hpp"
+#include "reference/particles/shell_registry.hpp"
 #include "reference/radiation/registry.hpp"
 
 namespace granrad {
 
 void register_kernels() {
   register_radiation_model("dom", "openmp", [](const RadiationSetup& s) { return std::make_unique<DomSweepOmp>(s); });
+  register_shell_backend("openmp", [](const Material& m, int n, TimeScheme s) {
+    return std::make_unique<ShellConductionOmp>(m, n, s);
+  });
 }
 
 int set_kernel_threads(int n) {

@@ -1,7 +1,9 @@
 #include "reference/cli/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
+#include <memory>
 #include <iomanip>
 #include <sstream>
 #include <unistd.h>
@@ -9,6 +11,7 @@
 #include "kernels/register.hpp"
 #include "reference/core/error.hpp"
 #include "reference/driver/problem.hpp"
+#include "reference/driver/transient.hpp"
 #include "reference/io/output_dir.hpp"
 #include "reference/io/writers.hpp"
 #include "reference/scene/embedded.hpp"
@@ -49,18 +52,62 @@ int run(const std::string& scene_file, const std::string& out_dir, const std::st
   std::function<void(int, double)> progress;
   if (tty)
     progress = [](int it, double res) { std::fprintf(stderr, "\r  radiation: iteration %d, relative change of G %.3e   ", it, res); };
-  auto problem = assemble(scene, progress);
+  // A time loop prints its own progress line; the radiation iterations would garble it.
+  auto problem = assemble(scene, scene.transient() ? std::function<void(int, double)>{} : progress);
   OutputDir dir(out_dir);  // nothing is visible at out_dir until commit()
-  const RunResult r = solve(*problem);
-  if (tty) std::fprintf(stderr, "\n");
   const RunInfo info{scene.backend, nthreads, std::string(GRANRAD_VERSION) + " (" + GRANRAD_GIT + ")"};
-  write_summary_json(dir.file("summary.json"), *problem, r, info);
+  if (!scene.transient()) {
+    const RunResult r = solve(*problem);
+    if (tty) std::fprintf(stderr, "\n");
+    write_summary_json(dir.file("summary.json"), *problem, r, info);
+    write_cells_csv(dir.file("cells.csv"), *problem);
+    write_cells_vtk(dir.file("cells.vtk"), *problem);
+    dir.commit();
+    if (!quiet) {
+      print_result(out, *problem, r);
+      out << "  wrote " << dir.target().string() << "/{summary.json, cells.csv, cells.vtk}\n";
+    }
+    return 0;
+  }
+  TransientHooks hooks;
+  if (tty) {
+    auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+    hooks.progress = [last](double t, double end, double meanT) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - *last < std::chrono::milliseconds(200) && t < end) return;
+      *last = now;
+      std::fprintf(stderr, "\r  t = %.4g s of %.4g s (%3.0f %%), mean particle surface T %.2f K   ", t, end, 100 * t / end, meanT);
+    };
+  }
+  Problem* pp = problem.get();
+  hooks.snapshot = [pp, &dir](double t) {
+    char name[64];
+    std::snprintf(name, sizeof name, "particles_t%010.3f.csv", t);
+    write_particles_csv(dir.file(name), *pp);
+  };
+  const TransientResult tr = run_transient(*problem, hooks);
+  if (tty) std::fprintf(stderr, "\n");
+  const RunResult r = summarize(*problem, tr.radiation);
+  write_summary_json(dir.file("summary.json"), *problem, r, info, &tr);
   write_cells_csv(dir.file("cells.csv"), *problem);
   write_cells_vtk(dir.file("cells.vtk"), *problem);
+  write_particles_csv(dir.file("particles.csv"), *problem);
+  write_particles_vtk(dir.file("particles.vtk"), *problem);
   dir.commit();
   if (!quiet) {
-    print_result(out, *problem, r);
-    out << "  wrote " << dir.target().string() << "/{summary.json, cells.csv, cells.vtk}\n";
+    if (scene.radiation_model != "none") print_result(out, *problem, r);
+    char b[400];
+    std::size_t n = 0;
+    for (const auto& ps : problem->particles) n += ps.size();
+    std::snprintf(b, sizeof b,
+                  "  particles: %zu, %d steps to t = %.4g s%s; last-window mean surface T %.2f K\n"
+                  "  heat to particles (last window): radiation %.3f W, convection %.3f W (gained %.3f, lost %.3f)\n"
+                  "  outlet: %zu particles, surface T %.2f +- %.2f K\n",
+                  n, tr.steps, tr.time, tr.steady ? " (steady)" : "", tr.last_window_mean_T, tr.heat_window.rad,
+                  tr.heat_window.conv, tr.heat_window.conv_gain, tr.heat_window.conv_loss, tr.outlet_count,
+                  tr.outlet_mean_T, tr.outlet_std_T);
+    out << b;
+    out << "  wrote " << dir.target().string() << "/{summary.json, cells.csv, cells.vtk, particles.csv, particles.vtk}\n";
   }
   return 0;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "reference/core/constants.hpp"
+#include "reference/particles/shell_registry.hpp"
 #include "reference/radiation/registry.hpp"
 
 namespace granrad {
@@ -33,12 +34,56 @@ std::unique_ptr<Problem> assemble(const Scene& scene, std::function<void(int, do
   }
   RadiationSetup setup{&p->mesh, &p->boundaries, scene.dom, std::move(progress)};
   p->radiation = make_radiation_model(scene.radiation_model, scene.backend, setup);
+  p->a_total = p->absorption;
+  p->E_total = p->emission;
+  // Particles: only when the scene has them.
+  long long next_id = 0;
+  for (const auto& spec : scene.particles)
+    for (const auto& sp : spec.spheres) next_id = std::max(next_id, sp.id + 1);
+  for (const auto& spec : scene.particles) {
+    ParticleSet ps;
+    ps.name = spec.name;
+    ps.material = spec.material;
+    ps.n_shell = spec.n_shell;
+    ps.resize(spec.spheres.size());
+    for (std::size_t i = 0; i < spec.spheres.size(); ++i) {
+      const auto& sp = spec.spheres[i];
+      ps.id[i] = sp.id >= 0 ? sp.id : next_id++;
+      ps.x[i] = sp.x;
+      ps.y[i] = sp.y;
+      ps.z[i] = sp.z;
+      ps.r[i] = sp.r;
+      const double T0 = std::isfinite(sp.T) ? sp.T : spec.temperature;
+      for (int k = 0; k < ps.n_shell; ++k) ps.T[i * ps.n_shell + k] = T0;
+    }
+    p->particles.push_back(std::move(ps));
+    const TimeScheme ts = spec.scheme == "crank_nicolson" ? TimeScheme::crank_nicolson : TimeScheme::backward_euler;
+    p->shells.push_back(make_shell_conduction(scene.backend, spec.material, spec.n_shell, ts));
+  }
+  if (!p->particles.empty()) {
+    p->coupling = std::make_unique<ParticleCoupling>(p->mesh);
+    p->coupling->update_geometry(p->particles);
+  }
+  if (scene.convection.model != "none") {
+    p->gas.assign(m.cells(), scene.gas.state);
+    for (int k = 0; k < m.n(2); ++k)
+      for (int j = 0; j < m.n(1); ++j)
+        for (int i = 0; i < m.n(0); ++i) {
+          const std::array<double, 3> x{m.centre(0, i), m.centre(1, j), m.centre(2, k)};
+          for (const auto& r : scene.gas.regions)
+            if (r.box.contains(x)) p->gas[m.index(i, j, k)] = r.state;
+        }
+  }
   return p;
 }
 
 RunResult solve(Problem& p) {
+  return summarize(p, p.radiation->solve(p.a_total, p.E_total));
+}
+
+RunResult summarize(const Problem& p, const RadiationStats& stats) {
   RunResult r;
-  r.radiation = p.radiation->solve(p.absorption, p.emission);
+  r.radiation = stats;
   r.radiation_description = p.radiation->description();
   const Mesh& m = p.mesh;
   EnergyBalance& e = r.energy;
@@ -73,8 +118,8 @@ RunResult solve(Problem& p) {
         for (int i = 0; i < m.n(0); ++i) {
           const std::size_t c = m.index(i, j, k);
           const double V = m.volume(i, j, k);
-          e.emitted += p.emission[c] * V;
-          e.medium_net += (p.absorption[c] * G[c] - p.emission[c]) * V;
+          e.emitted += p.E_total[c] * V;
+          e.medium_net += (p.a_total[c] * G[c] - p.E_total[c]) * V;
         }
   }
   e.residual = e.walls_net + e.medium_net;

@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "reference/coupling/particle_coupling.hpp"
 #include "reference/mesh/mesh.hpp"
+#include "reference/particles/particle_set.hpp"
+#include "reference/particles/shell_conduction.hpp"
 #include "reference/radiation/boundary.hpp"
 #include "reference/radiation/radiation_model.hpp"
 #include "reference/scene/scene.hpp"
@@ -23,6 +26,13 @@ struct Problem {
   std::vector<double> absorption;   // a [1/m] per cell (Eq. 14)
   std::vector<double> emission;     // E [W/m^3] per cell, 4 a sigma T^4 for the grey medium
   std::unique_ptr<RadiationModel> radiation;
+  // Particles (issue 3); empty for a steady radiation scene.
+  std::vector<ParticleSet> particles;
+  std::vector<std::unique_ptr<ShellConduction>> shells;  // one per set
+  std::unique_ptr<ParticleCoupling> coupling;            // when particles exist
+  std::vector<GasState> gas;                             // per cell, only with convection
+  // What the RTE sees: medium plus particles (Eqs. 16-17), per cell.
+  std::vector<double> a_total, E_total;
 };
 
 // The Problem must not move once assembled (the model keeps references), hence unique_ptr.
@@ -42,7 +52,7 @@ struct WallSummary {
 struct EnergyBalance {
   double emitted = 0;       // total emitted power, medium + walls [W]
   double walls_net = 0;     // sum of Q_net over walls [W]
-  double medium_net = 0;    // net absorption of the medium, sum (a G - E) V [W]
+  double medium_net = 0;    // net absorption of medium and particles, sum (a G - E) V [W]
   double residual = 0;      // walls_net + medium_net [W]
   double relative = 0;      // residual / emitted [-]
 };
@@ -54,6 +64,9 @@ struct RunResult {
   std::string radiation_description;
 };
 
+// Steady radiation solve of the assembled sources (a_total, E_total), summarized.
 RunResult solve(Problem& p);
+// Wall summaries and energy balance of the radiation field in force.
+RunResult summarize(const Problem& p, const RadiationStats& stats);
 
 }  // namespace granrad

@@ -1,5 +1,7 @@
 #include "reference/io/writers.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -20,7 +22,42 @@ void close(std::ofstream& os, const std::filesystem::path& file) {
 }
 }  // namespace
 
-void write_summary_json(const std::filesystem::path& file, const Problem& p, const RunResult& r, const RunInfo& info) {
+namespace {
+struct TStats { std::size_t n = 0; double mean = 0, std = 0, min = 0, max = 0; };
+TStats surface_stats(const Problem& p) {
+  TStats st;
+  double s1 = 0;
+  st.min = INFINITY;
+  st.max = -INFINITY;
+  for (const auto& ps : p.particles)
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const double T = ps.surface_T(i);
+      s1 += T;
+      st.min = std::min(st.min, T);
+      st.max = std::max(st.max, T);
+      ++st.n;
+    }
+  if (!st.n) return TStats{};
+  st.mean = s1 / double(st.n);
+  double s2 = 0;
+  for (const auto& ps : p.particles)
+    for (std::size_t i = 0; i < ps.size(); ++i) s2 += (ps.surface_T(i) - st.mean) * (ps.surface_T(i) - st.mean);
+  st.std = std::sqrt(s2 / double(st.n));
+  return st;
+}
+void heat_object(JsonWriter& j, const std::string& key, const MechanismHeat& h, const char* unit) {
+  j.begin_object(key);
+  j.value(std::string("radiation_") + unit, h.rad);
+  j.value(std::string("convection_") + unit, h.conv);
+  j.value(std::string("convection_gained_") + unit, h.conv_gain);
+  j.value(std::string("convection_lost_") + unit, h.conv_loss);
+  j.value(std::string("contact_") + unit, h.contact);
+  j.end_object();
+}
+}  // namespace
+
+void write_summary_json(const std::filesystem::path& file, const Problem& p, const RunResult& r, const RunInfo& info,
+                        const TransientResult* tr) {
   auto os = open(file);
   JsonWriter j(os);
   j.begin_object();
@@ -65,6 +102,53 @@ void write_summary_json(const std::filesystem::path& file, const Problem& p, con
   j.value("residual_W", r.energy.residual);
   j.value("relative", r.energy.relative);
   j.end_object();
+  if (tr) {
+    j.begin_object("time");
+    j.value("dt_s", p.scene.time.dt);
+    j.value("steps", tr->steps);
+    j.value("end_s", tr->time);
+    j.value("steady", tr->steady);
+    j.value("window_s", tr->window);
+    j.value("last_window_mean_T_K", tr->last_window_mean_T);
+    j.value("previous_window_mean_T_K", tr->previous_window_mean_T);
+    j.value("radiation_solves", tr->radiation_solves);
+    j.value("radiation_iterations", tr->radiation_iterations);
+    j.value("seconds", tr->seconds);
+    j.end_object();
+    const TStats st = surface_stats(p);
+    j.begin_object("particles");
+    j.value("count", st.n);
+    j.value("surface_T_mean_K", st.mean);
+    j.value("surface_T_std_K", st.std);
+    j.value("surface_T_min_K", st.min);
+    j.value("surface_T_max_K", st.max);
+    heat_object(j, "heat_last_step", tr->heat_last, "W");
+    heat_object(j, "heat_last_window", tr->heat_window, "W");
+    heat_object(j, "energy_run", tr->energy, "J");
+    j.begin_object("outlet");
+    j.value("count", tr->outlet_count);
+    j.value("surface_T_mean_K", tr->outlet_mean_T);
+    j.value("surface_T_std_K", tr->outlet_std_T);
+    j.end_object();
+    j.value("porosity_clamped_cells", p.coupling->clamped_cells());
+    j.end_object();
+    j.begin_object("energy_run");
+    j.value("particle_enthalpy_change_J", tr->particle_enthalpy_change);
+    j.value("recycled_out_J", tr->recycled_out);
+    j.value("recycled_in_J", tr->recycled_in);
+    j.value("particles_radiation_J", tr->energy.rad);
+    j.value("particles_convection_J", tr->energy.conv);
+    j.value("rte_lost_to_particles_J", tr->rte_particles);
+    j.value("walls_net_J", tr->walls_net);
+    j.value("medium_net_J", tr->medium_net);
+    // Shell integration: enthalpy change minus the heat put in (round-off).
+    j.value("particle_balance_residual_J", tr->particle_enthalpy_change - (tr->energy.rad + tr->energy.conv) +
+                                               tr->recycled_out - tr->recycled_in);
+    // Radiation coupling: what the RTE lost to the particles minus what they received
+    // (zero for the consistent reading with explicit coupling; docs/model.md).
+    j.value("coupling_imbalance_J", tr->rte_particles - tr->energy.rad);
+    j.end_object();
+  }
   j.end_object();
   close(os, file);
 }
@@ -105,6 +189,56 @@ void write_cells_vtk(const std::filesystem::path& file, const Problem& p) {
   field("absorption", p.absorption);
   field("emission", p.emission);
   field("T", p.temperature);
+  if (p.coupling) field("porosity", p.coupling->porosity());
+  close(os, file);
+}
+
+void write_particles_csv(const std::filesystem::path& file, const Problem& p) {
+  auto os = open(file);
+  os << "id,set,x,y,z,r,T_surface,T_surface_extrapolated,T_centre,Q_rad,Q_conv,Q_contact,passes\n";
+  char b[512];
+  for (std::size_t s = 0; s < p.particles.size(); ++s) {
+    const auto& ps = p.particles[s];
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const double Text = p.shells[s]->surface_temperature(ps.r[i], &ps.T[i * ps.n_shell], ps.Q_eff[i]);
+      std::snprintf(b, sizeof b, "%lld,%s,%.9g,%.9g,%.9g,%.9g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d\n", ps.id[i],
+                    ps.name.c_str(), ps.x[i], ps.y[i], ps.z[i], ps.r[i], ps.surface_T(i), Text, ps.centre_T(i),
+                    ps.Q_rad[i], ps.Q_conv[i], ps.Q_contact[i], ps.passes[i]);
+      os << b;
+    }
+  }
+  close(os, file);
+}
+
+void write_particles_vtk(const std::filesystem::path& file, const Problem& p) {
+  auto os = open(file);
+  std::size_t n = 0;
+  for (const auto& ps : p.particles) n += ps.size();
+  os << "# vtk DataFile Version 3.0\ngranrad particles: " << p.scene.source << "\nASCII\nDATASET POLYDATA\n";
+  os << "POINTS " << n << " double\n";
+  char b[128];
+  for (const auto& ps : p.particles)
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      std::snprintf(b, sizeof b, "%.9g %.9g %.9g\n", ps.x[i], ps.y[i], ps.z[i]);
+      os << b;
+    }
+  os << "VERTICES " << n << " " << 2 * n << "\n";
+  for (std::size_t i = 0; i < n; ++i) os << "1 " << i << "\n";
+  os << "POINT_DATA " << n << "\n";
+  auto field = [&](const char* name, auto get) {
+    os << "SCALARS " << name << " double 1\nLOOKUP_TABLE default\n";
+    for (const auto& ps : p.particles)
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        std::snprintf(b, sizeof b, "%.10g\n", double(get(ps, i)));
+        os << b;
+      }
+  };
+  field("radius", [](const ParticleSet& ps, std::size_t i) { return ps.r[i]; });
+  field("T_surface", [](const ParticleSet& ps, std::size_t i) { return ps.surface_T(i); });
+  field("T_centre", [](const ParticleSet& ps, std::size_t i) { return ps.centre_T(i); });
+  field("Q_rad", [](const ParticleSet& ps, std::size_t i) { return ps.Q_rad[i]; });
+  field("Q_conv", [](const ParticleSet& ps, std::size_t i) { return ps.Q_conv[i]; });
+  field("id", [](const ParticleSet& ps, std::size_t i) { return double(ps.id[i]); });
   close(os, file);
 }
 

@@ -4,11 +4,18 @@
 //   the global energy balance;
 // - cells.csv: one row per cell, i,j,k,x,y,z [m], G [W/m^2], absorption [1/m],
 //   emission [W/m^3], T [K];
-// - cells.vtk: legacy-VTK rectilinear grid with the same cell fields (ParaView opens it).
+// - cells.vtk: legacy-VTK rectilinear grid with the same cell fields (ParaView opens it);
+// with particles also porosity;
+// - particles.csv: one row per particle: id, set, x, y, z, r [m], T_surface (the outermost
+//   shell, the paper's T_p), T_surface_extrapolated, T_centre [K], Q_rad, Q_conv, Q_contact
+//   [W] of the last step, passes (re-entries through the inlet);
+// - particles.vtk: legacy-VTK polydata, one point per particle with radius and temperatures
+//   (in ParaView: Glyph filter, sphere, scale by radius, scale factor 2).
 #include <filesystem>
 #include <string>
 
 #include "reference/driver/problem.hpp"
+#include "reference/driver/transient.hpp"
 
 namespace granrad {
 
@@ -18,7 +25,10 @@ struct RunInfo {
   std::string version;
 };
 
-void write_summary_json(const std::filesystem::path& file, const Problem& p, const RunResult& r, const RunInfo& info);
+void write_summary_json(const std::filesystem::path& file, const Problem& p, const RunResult& r, const RunInfo& info,
+                        const TransientResult* transient = nullptr);
+void write_particles_csv(const std::filesystem::path& file, const Problem& p);
+void write_particles_vtk(const std::filesystem::path& file, const Problem& p);
 void write_cells_csv(const std::filesystem::path& file, const Problem& p);
 void write_cells_vtk(const std::filesystem::path& file, const Problem& p);
 

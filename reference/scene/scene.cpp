@@ -1,6 +1,7 @@
 #include "reference/scene/scene.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -143,7 +144,102 @@ void read_dom(const TomlTable& r, DomSpec& d) {
   d.max_iterations = require_at_least(r, "max_iterations", r.get_int("max_iterations", d.max_iterations), 1);
 }
 
-Scene parse_table(const toml::table& root, const std::string& source) {
+Material read_material(const TomlTable& t) {
+  Material m;
+  m.density = require_positive(t, "density", t.get_double("density"));
+  m.heat_capacity = require_positive(t, "heat_capacity", t.get_double("heat_capacity"));
+  if (t.is_array("conductivity")) {
+    m.conductivity.coeffs = t.get_doubles("conductivity");
+    if (m.conductivity.coeffs.empty() || m.conductivity.coeffs.size() > 8)
+      t.fail("conductivity", "a polynomial k(T) = c0 + c1 T + ... needs 1 to 8 coefficients");
+  } else {
+    m.conductivity.coeffs = {require_positive(t, "conductivity", t.get_double("conductivity"))};
+  }
+  m.emissivity = require_emissivity(t, "emissivity", t.get_double("emissivity"));
+  // Elastic constants are needed only by contact conduction (issue 4): optional here.
+  m.young = t.has("young") ? require_positive(t, "young", t.get_double("young")) : 0.0;
+  m.poisson = t.get_double("poisson", 0.0);
+  if (!(m.poisson >= 0 && m.poisson < 0.5)) t.fail("poisson", "Poisson ratio must be in [0, 0.5), got " + show(m.poisson));
+  t.finish();
+  return m;
+}
+
+// Spheres must lie inside the domain; along the motion axis of a recycling bed they may
+// straddle the inlet and outlet faces (centre inside).
+void check_spheres(const TomlTable& t, const std::string& file, const ParticleSetSpec& ps, const Box& domain,
+                   int free_axis) {
+  const char* ax = "xyz";
+  for (const auto& sp : ps.spheres) {
+    const double c[3] = {sp.x, sp.y, sp.z};
+    for (int a = 0; a < 3; ++a) {
+      const double slack = 1e-9 * (domain.hi[a] - domain.lo[a]);
+      const double reach = a == free_axis ? 0.0 : sp.r;
+      if (c[a] - reach < domain.lo[a] - slack || c[a] + reach > domain.hi[a] + slack) {
+        std::ostringstream m;
+        m.precision(10);
+        m << "row " << sp.row << ": particle at (" << sp.x << ", " << sp.y << ", " << sp.z << ") with r = " << sp.r
+          << " lies outside the domain along " << ax[a] << " [" << domain.lo[a] << ", " << domain.hi[a] << "]";
+        if (file.empty()) t.fail("spheres", m.str());
+        throw InputError(file, "", m.str());
+      }
+    }
+  }
+}
+
+ParticleSetSpec read_particles(const TomlTable& t, const std::filesystem::path& base, const Box& domain, int index,
+                               bool recycle) {
+  ParticleSetSpec ps;
+  ps.name = t.get_string("name", "set" + std::to_string(index));
+  const bool from_file = t.has("packing"), inline_ = t.has("spheres");
+  if (from_file == inline_) t.fail("", "give exactly one of 'packing' (a CSV file) or 'spheres' (inline [x, y, z, r] rows)");
+  if (from_file) {
+    std::filesystem::path p = t.get_string("packing");
+    if (p.is_relative()) p = base / p;
+    ps.packing = p.lexically_normal().string();
+    ps.spheres = read_packing_csv(ps.packing);
+  } else {
+    std::size_t row = 0;
+    for (const auto& v : t.get_rows("spheres", 4)) {
+      ++row;
+      if (!(v[3] > 0)) t.fail("spheres[" + std::to_string(row - 1) + "]", "radius must be positive");
+      ps.spheres.push_back({v[0], v[1], v[2], v[3], NAN, -1, row});
+    }
+    if (ps.spheres.empty()) t.fail("spheres", "no spheres given");
+  }
+  bool all_have_T = true;
+  for (const auto& sp : ps.spheres) all_have_T = all_have_T && std::isfinite(sp.T);
+  if (all_have_T && !t.has("temperature")) {
+    ps.temperature = 0;
+  } else {
+    ps.temperature = require_positive(t, "temperature", t.get_double("temperature"));
+  }
+  ps.n_shell = require_at_least(t, "n_shell", t.get_int("n_shell", 40), 1);
+  if (ps.n_shell > 10000) t.fail("n_shell", "at most 10000, got " + std::to_string(ps.n_shell));
+  ps.scheme = t.get_string("scheme", ps.scheme);
+  require_choice(t, "scheme", ps.scheme, {"backward_euler", "crank_nicolson"});
+  if (t.has("velocity")) ps.velocity = t.get_vec3("velocity");
+  ps.material = read_material(t.get_table("material"));
+  int free_axis = -1;
+  if (recycle)
+    for (int a = 0; a < 3; ++a)
+      if (ps.velocity[a] != 0) free_axis = a;
+  check_spheres(t, ps.packing, ps, domain, free_axis);
+  t.finish();
+  return ps;
+}
+
+GasState read_gas_state(const TomlTable& t) {
+  GasState g;
+  g.temperature = require_positive(t, "temperature", t.get_double("temperature"));
+  g.velocity = t.has("velocity") ? t.get_vec3("velocity") : std::array<double, 3>{0, 0, 0};
+  g.conductivity = require_positive(t, "conductivity", t.get_double("conductivity"));
+  g.viscosity = require_positive(t, "viscosity", t.get_double("viscosity"));
+  g.density = require_positive(t, "density", t.get_double("density"));
+  g.heat_capacity = require_positive(t, "heat_capacity", t.get_double("heat_capacity"));
+  return g;
+}
+
+Scene parse_table(const toml::table& root, const std::string& source, const std::filesystem::path& base) {
   TomlTable top(root, source, "");
   Scene s;
   s.source = source;
@@ -205,11 +301,92 @@ Scene parse_table(const toml::table& root, const std::string& source) {
     }
     m.finish();
   }
+  if (top.has("motion")) {
+    auto m = top.get_table("motion");
+    s.motion.recycle = m.get_bool("recycle", false);
+    if (s.motion.recycle)
+      s.motion.inlet_temperature = require_positive(m, "inlet_temperature", m.get_double("inlet_temperature"));
+    m.finish();
+  }
+  if (top.has("particles")) {
+    int index = 0;
+    for (const auto& t : top.get_tables("particles")) s.particles.push_back(read_particles(t, base, s.domain, index++, s.motion.recycle));
+  }
+  if (s.motion.recycle) {
+    if (s.particles.empty()) top.fail("motion", "recycling needs particles");
+    int axis = -1;
+    for (const auto& ps : s.particles)
+      for (int a = 0; a < 3; ++a)
+        if (ps.velocity[a] != 0) {
+          if ((ps.velocity[(a + 1) % 3] != 0) || (ps.velocity[(a + 2) % 3] != 0) || (axis >= 0 && axis != a))
+            top.fail("motion", "recycling needs every particle set to move along one and the same axis");
+          axis = a;
+        }
+    if (axis < 0) top.fail("motion", "recycling needs a non-zero particle velocity");
+  }
+  if (top.has("time")) {
+    auto t = top.get_table("time");
+    if (s.particles.empty()) t.fail("", "a time loop needs particles (a scene without particles is a steady radiation solve)");
+    s.time.dt = require_positive(t, "dt", t.get_double("dt"));
+    s.time.end = require_positive(t, "end", t.get_double("end"));
+    s.time.until_steady = t.get_bool("until_steady", false);
+    if (s.time.until_steady) {
+      s.time.steady_window = require_nonnegative(t, "steady_window", t.get_double("steady_window", 0.0));
+      s.time.steady_tolerance = require_positive(t, "steady_tolerance", t.get_double("steady_tolerance", 0.5));
+    }
+    if (t.has("output_times")) {
+      s.time.output_times = t.get_doubles("output_times");
+      for (double x : s.time.output_times)
+        if (!(x > 0 && x <= s.time.end)) t.fail("output_times", "times must lie in (0, end], got " + show(x));
+    }
+    if (s.time.dt > s.time.end) t.fail("dt", "larger than the end time");
+    if (s.time.end / s.time.dt > 1e8) t.fail("dt", "more than 1e8 steps");
+    t.finish();
+  } else if (!s.particles.empty()) {
+    top.fail("time", "missing: a scene with particles needs [time] with dt and end");
+  }
+  if (top.has("convection")) {
+    auto c = top.get_table("convection");
+    s.convection.model = c.get_string("model");
+    require_choice(c, "model", s.convection.model, {"ranz_marshall", "fixed", "none"});
+    if (s.convection.model == "fixed") {
+      s.convection.h = require_positive(c, "h", c.get_double("h"));
+    } else if (s.convection.model == "ranz_marshall") {
+      s.convection.velocity = c.get_string("velocity", s.convection.velocity);
+      require_choice(c, "velocity", s.convection.velocity, {"superficial", "interstitial"});
+      s.convection.packing_correction = c.get_bool("packing_correction", true);
+    }
+    if (s.convection.model != "none" && s.particles.empty()) c.fail("model", "convection needs particles");
+    c.finish();
+  }
+  if (top.has("gas")) {
+    auto g = top.get_table("gas");
+    if (s.convection.model == "none") g.fail("", "unused: no convection model uses the gas state");
+    s.gas.present = true;
+    s.gas.state = read_gas_state(g);
+    if (g.has("region")) {
+      for (const auto& r : g.get_tables("region")) {
+        GasRegion gr{read_box(r, s.domain), read_gas_state(r)};
+        r.finish();
+        s.gas.regions.push_back(gr);
+      }
+    }
+    g.finish();
+  } else if (s.convection.model != "none") {
+    top.fail("gas", "missing: convection needs the gas state ([gas] with temperature, conductivity, viscosity, density, heat_capacity)");
+  }
   if (top.has("radiation")) {
     auto r = top.get_table("radiation");
     s.radiation_model = r.get_string("model");
     require_choice(r, "model", s.radiation_model, radiation_model_names());
     if (s.radiation_model == "dom") read_dom(r, s.dom);
+    if (s.radiation_model != "none" && !s.particles.empty()) {
+      s.coupling.eq18 = r.get_string("eq18", s.coupling.eq18);
+      require_choice(r, "eq18", s.coupling.eq18, {"paper", "consistent"});
+      s.coupling.linearization = r.get_string("linearization", s.coupling.linearization);
+      require_choice(r, "linearization", s.coupling.linearization, {"implicit", "explicit"});
+      s.coupling.every = require_at_least(r, "every", r.get_int("every", 1), 1);
+    }
     r.finish();  // options of a model not chosen are unused keys
   }
   if (top.has("kernels")) {
@@ -236,7 +413,9 @@ Scene parse_scene_text(const std::string& text, const std::string& source_name) 
                      "TOML syntax error at line " + std::to_string(b.line) + ", column " +
                          std::to_string(b.column) + ": " + std::string(e.description()));
   }
-  return parse_table(root, source_name);
+  std::filesystem::path base = std::filesystem::path(source_name).parent_path();
+  if (source_name.empty() || source_name[0] == '<') base = std::filesystem::current_path();
+  return parse_table(root, source_name, base);
 }
 
 Scene load_scene_file(const std::string& path) {

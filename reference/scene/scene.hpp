@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "reference/particles/material.hpp"
+#include "reference/particles/particle_set.hpp"
+
 namespace granrad {
 
 struct Box {
@@ -59,6 +62,69 @@ struct DomSpec {
   int max_iterations = 1000;
 };
 
+// A set of particles (issue 3): spheres from a packing file or inline, one material.
+struct ParticleSetSpec {
+  std::string name;
+  std::string packing;                   // resolved packing file path ("" for inline spheres)
+  std::vector<SphereRecord> spheres;     // read and checked at parse time
+  double temperature = 0;                // [K] initial, for spheres without their own T
+  Material material;
+  int n_shell = 40;                      // shells per sphere (Eq. 6; the paper: 40)
+  std::string scheme = "backward_euler";  // backward_euler | crank_nicolson
+  std::array<double, 3> velocity{0, 0, 0};  // prescribed particle velocity [m/s]
+};
+
+// Gas state prescribed by the scene (no gas solver yet): uniform, or per region (the last
+// region containing a cell centre wins). Used by convection (Eqs. 7-10).
+struct GasState {
+  double temperature = 0;                  // T_g [K]
+  std::array<double, 3> velocity{0, 0, 0};  // superficial gas velocity u_s [m/s] (flow rate per total area)
+  double conductivity = 0;                 // k_g [W/(m K)]
+  double viscosity = 0;                    // mu_g [Pa s]
+  double density = 0;                      // rho_g [kg/m^3]
+  double heat_capacity = 0;                // c_p,g [J/(kg K)]
+};
+struct GasRegion {
+  Box box;
+  GasState state;
+};
+struct GasSpec {
+  bool present = false;
+  GasState state;
+  std::vector<GasRegion> regions;
+};
+
+// Gas-particle convection (Eqs. 7-10).
+struct ConvectionSpec {
+  std::string model = "none";         // ranz_marshall | fixed | none
+  double h = 0;                       // fixed: heat transfer coefficient [W/(m^2 K)]
+  std::string velocity = "interstitial";  // ranz_marshall: Re from |u_s/phi - u_p| or |u_s - u_p|
+  bool packing_correction = true;     // Eq. 10 (Gnielinski factor 1 + 1.5 (1 - phi))
+};
+
+// Particle-radiation coupling (Eqs. 16-18).
+struct RadiationCouplingSpec {
+  std::string eq18 = "consistent";       // paper | consistent (docs/model.md)
+  std::string linearization = "implicit";  // implicit | explicit treatment of sigma T_p^4
+  int every = 1;                          // radiation solve every N time steps
+};
+
+// Time loop (issue 3): needed when particles are present.
+struct TimeSpec {
+  double dt = 0;             // [s]
+  double end = 0;            // [s] end time (upper bound when stopping at steady state)
+  bool until_steady = false;  // stop at statistical steady state (docs/scenes.md)
+  double steady_window = 0;  // [s] averaging window; 0: one residence time
+  double steady_tolerance = 0.5;  // [K] change of the window-mean surface temperature
+  std::vector<double> output_times;  // [s] extra particles.csv snapshots
+};
+
+// Recycling of particles through the inlet/outlet pair along the motion axis.
+struct MotionSpec {
+  bool recycle = false;
+  double inlet_temperature = 0;  // [K] all shells of a re-entering particle
+};
+
 struct Scene {
   std::string source;  // file name, or the embedded default's name
   std::string title;
@@ -70,6 +136,13 @@ struct Scene {
   DomSpec dom;
   std::string backend = "reference";  // reference | openmp
   int threads = 0;                    // 0: OpenMP's default
+  std::vector<ParticleSetSpec> particles;
+  GasSpec gas;
+  ConvectionSpec convection;
+  RadiationCouplingSpec coupling;
+  TimeSpec time;
+  MotionSpec motion;
+  bool transient() const { return !particles.empty(); }
 };
 
 // Parse and validate; throws InputError naming `source_name` and the key.

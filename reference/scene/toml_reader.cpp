@@ -127,6 +127,30 @@ std::array<double, 3> TomlTable::get_vec3(const std::string& key) const {
   return {v[0], v[1], v[2]};
 }
 
+std::vector<std::vector<double>> TomlTable::get_rows(const std::string& key, std::size_t width) const {
+  const auto& n = node(key);
+  auto a = n.as_array();
+  if (!a) fail(key, "must be an array of arrays, got " + type_name(n));
+  std::vector<std::vector<double>> rows;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    auto inner = a->get(i)->as_array();
+    if (!inner) fail(k, "must be an array of " + std::to_string(width) + " numbers");
+    if (inner->size() != width)
+      fail(k, "must have " + std::to_string(width) + " numbers, got " + std::to_string(inner->size()));
+    std::vector<double> row;
+    for (std::size_t j = 0; j < inner->size(); ++j)
+      row.push_back(number_of(*this, k + "[" + std::to_string(j) + "]", *inner->get(j)));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+bool TomlTable::is_array(const std::string& key) const {
+  const toml::node* n = table_->get(key);
+  return n && n->is_array();
+}
+
 TomlTable TomlTable::get_table(const std::string& key) const {
   const auto& n = node(key);
   auto t = n.as_table();

@@ -32,6 +32,9 @@ class TomlTable {
   std::vector<double> get_doubles(const std::string& key) const;  // array of finite numbers
   std::vector<int> get_ints(const std::string& key) const;
   std::array<double, 3> get_vec3(const std::string& key) const;
+  // Array of arrays of finite numbers, each inner array of length `width`.
+  std::vector<std::vector<double>> get_rows(const std::string& key, std::size_t width) const;
+  bool is_array(const std::string& key) const;
   TomlTable get_table(const std::string& key) const;
   std::vector<TomlTable> get_tables(const std::string& key) const;  // array of tables
 

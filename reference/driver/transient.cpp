@@ -1,0 +1,259 @@
+#include "reference/driver/transient.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "reference/core/constants.hpp"
+#include "reference/core/error.hpp"
+#include "reference/particles/convection.hpp"
+
+namespace granrad {
+
+namespace {
+
+// Per-set work arrays, allocated once per run.
+struct SetWork {
+  std::vector<double> Q0, H, Q0r, Hr, Q0c, Hc, Ts_before;
+  void resize(std::size_t n) {
+    for (auto* v : {&Q0, &H, &Q0r, &Hr, &Q0c, &Hc, &Ts_before}) v->assign(n, 0.0);
+  }
+};
+
+double particle_enthalpy(const Problem& p) {
+  double h = 0;
+  for (std::size_t s = 0; s < p.particles.size(); ++s) {
+    const auto& ps = p.particles[s];
+    for (std::size_t i = 0; i < ps.size(); ++i) h += p.shells[s]->enthalpy(ps.r[i], &ps.T[i * ps.n_shell]);
+  }
+  return h;
+}
+
+double mean_surface_T(const Problem& p) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (const auto& ps : p.particles)
+    for (std::size_t i = 0; i < ps.size(); ++i, ++n) sum += ps.surface_T(i);
+  return n ? sum / double(n) : 0.0;
+}
+
+}  // namespace
+
+TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Scene& sc = p.scene;
+  const Mesh& m = p.mesh;
+  TransientResult res;
+  const bool radiation_on = sc.radiation_model != "none";
+  const bool consistent = sc.coupling.eq18 == "consistent";
+  const bool implicit = sc.coupling.linearization == "implicit";
+  const bool convection_on = sc.convection.model != "none";
+  const double dt = sc.time.dt;
+
+  // Motion axis and residence time.
+  int axis = -1;
+  double speed = 0;
+  for (const auto& spec : sc.particles)
+    for (int a = 0; a < 3; ++a)
+      if (spec.velocity[a] != 0) {
+        axis = a;
+        speed = std::max(speed, std::abs(spec.velocity[a]));
+      }
+  const double length = axis >= 0 ? m.hi(axis) - m.lo(axis) : 0.0;
+  res.window = sc.time.steady_window > 0 ? sc.time.steady_window : (speed > 0 ? length / speed : sc.time.end / 10);
+
+  std::vector<SetWork> work(p.particles.size());
+  for (std::size_t s = 0; s < p.particles.size(); ++s) work[s].resize(p.particles[s].size());
+  struct Exit { double t, T; };
+  std::vector<Exit> exits;
+
+  const double H_start = particle_enthalpy(p);
+  double window_sum = 0, window_start = 0;
+  int window_steps = 0, windows_done = 0;
+  MechanismHeat window_energy;
+  std::vector<double> outputs = sc.time.output_times;
+  std::sort(outputs.begin(), outputs.end());
+  std::size_t next_output = 0;
+
+  double t = 0;
+  for (int step = 0; t < sc.time.end * (1 - 1e-12); ++step) {
+    const double h = std::min(dt, sc.time.end - t);
+    p.coupling->update_geometry(p.particles);
+
+    // 2. Radiation with the particles' sources (Eqs. 14-17).
+    if (radiation_on && step % sc.coupling.every == 0) {
+      p.a_total = p.absorption;
+      p.E_total = p.emission;
+      p.coupling->add_radiation_sources(p.particles, consistent, p.a_total, p.E_total);
+      res.radiation = p.radiation->solve(p.a_total, p.E_total);
+      ++res.radiation_solves;
+      res.radiation_iterations += res.radiation.iterations;
+    }
+    if (radiation_on) {
+      // Energy bookkeeping of the radiation field in force during this step.
+      const auto& G = p.radiation->G();
+      double walls = 0, medium = 0, parts = 0;
+      for (int side = 0; side < n_sides; ++side) {
+        const auto ab = Mesh::side_axes(side);
+        for (int ib = 0; ib < m.n(ab[1]); ++ib)
+          for (int ia = 0; ia < m.n(ab[0]); ++ia) {
+            const std::size_t f = ia + std::size_t(m.n(ab[0])) * ib;
+            walls += (p.radiation->q_in(side)[f] - p.radiation->q_out(side)[f]) * m.face_area(side, ia, ib);
+          }
+      }
+      for (int k = 0; k < m.n(2); ++k)
+        for (int j = 0; j < m.n(1); ++j)
+          for (int i = 0; i < m.n(0); ++i) {
+            const std::size_t c = m.index(i, j, k);
+            const double V = m.volume(i, j, k);
+            medium += (p.absorption[c] * G[c] - p.emission[c]) * V;
+            parts += ((p.a_total[c] - p.absorption[c]) * G[c] - (p.E_total[c] - p.emission[c])) * V;
+          }
+      res.walls_net += walls * h;
+      res.medium_net += medium * h;
+      res.rte_particles += parts * h;
+    }
+
+    // 3-4. Surface heat, linear in T_p, and the shell update.
+    MechanismHeat rate;
+    for (std::size_t s = 0; s < p.particles.size(); ++s) {
+      auto& ps = p.particles[s];
+      auto& w = work[s];
+      const auto& spec = sc.particles[s];
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        w.Ts_before[i] = ps.surface_T(i);
+        w.Q0r[i] = w.Hr[i] = w.Q0c[i] = w.Hc[i] = 0;
+        if (radiation_on) p.coupling->radiation_heat(p.particles, s, i, p.radiation->G(), consistent, implicit, w.Q0r[i], w.Hr[i]);
+        if (convection_on) {
+          const double R = ps.r[i], A = 4.0 * pi * R * R;
+          const GasState& g = p.gas[p.coupling->cell_of(ps.x[i], ps.y[i], ps.z[i])];
+          double htc = sc.convection.h;  // fixed
+          if (sc.convection.model == "ranz_marshall") {
+            // A particle in a cell clamped to phi = 0 would divide by zero: floor at 1e-6.
+            const double phi = std::max(p.coupling->particle_porosity(s, i), 1e-6);
+            const double u = convection::slip(g.velocity, spec.velocity, phi, sc.convection.velocity == "interstitial");
+            const double Re = convection::reynolds(g.density, 2 * R, u, g.viscosity);
+            const double Pr = convection::prandtl(g.heat_capacity, g.viscosity, g.conductivity);
+            double Nu = convection::ranz_marshall_nu(Re, Pr);                  // Eq. 8
+            if (sc.convection.packing_correction) Nu *= convection::packing_factor(phi);  // Eq. 10
+            htc = convection::htc(Nu, g.conductivity, R);                       // Eq. 9
+          }
+          w.Q0c[i] = A * htc * g.temperature;  // Eq. 7: A h (T_g - T_p) = A h T_g - A h T_p
+          w.Hc[i] = A * htc;
+        }
+        w.Q0[i] = w.Q0r[i] + w.Q0c[i];
+        w.H[i] = w.Hr[i] + w.Hc[i];
+      }
+      p.shells[s]->step(h, ps.size(), ps.r.data(), w.Q0.data(), w.H.data(), ps.T.data(), ps.Q_eff.data());
+      const double theta = p.shells[s]->theta();
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        for (int k = 0; k < ps.n_shell; ++k) {
+          const double T = ps.T[i * ps.n_shell + k];
+          if (!std::isfinite(T) || T <= 0) {
+            std::ostringstream msg;
+            msg << "particle " << ps.id[i] << " of set '" << ps.name << "' reached T = " << T << " K in shell " << k
+                << " at t = " << t + h << " s (step " << step + 1 << "); the time step " << h
+                << " s is too large for " << (implicit ? "this coupling" : "the explicit radiation coupling")
+                << ": reduce time.dt" << (implicit ? "" : " or use radiation.linearization = \"implicit\"");
+            throw SolverError("particles", msg.str());
+          }
+        }
+        // The heat each mechanism delivered in the step, at the scheme's surface temperature.
+        const double Tth = theta * ps.surface_T(i) + (1 - theta) * w.Ts_before[i];
+        ps.Q_rad[i] = w.Q0r[i] - w.Hr[i] * Tth;
+        ps.Q_conv[i] = w.Q0c[i] - w.Hc[i] * Tth;
+        ps.Q_contact[i] = 0;
+        rate.rad += ps.Q_rad[i];
+        rate.conv += ps.Q_conv[i];
+        (ps.Q_conv[i] >= 0 ? rate.conv_gain : rate.conv_loss) += ps.Q_conv[i];
+      }
+    }
+    res.heat_last = rate;
+    for (auto [acc, r] : {std::pair{&res.energy.rad, rate.rad}, {&res.energy.conv, rate.conv},
+                          {&res.energy.conv_gain, rate.conv_gain}, {&res.energy.conv_loss, rate.conv_loss}})
+      *acc += r * h;
+    for (auto [acc, r] : {std::pair{&window_energy.rad, rate.rad}, {&window_energy.conv, rate.conv},
+                          {&window_energy.conv_gain, rate.conv_gain}, {&window_energy.conv_loss, rate.conv_loss}})
+      *acc += r * h;
+
+    // 6. Motion and recycling.
+    for (std::size_t s = 0; s < p.particles.size(); ++s) {
+      auto& ps = p.particles[s];
+      const auto& v = sc.particles[s].velocity;
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        ps.x[i] += v[0] * h;
+        ps.y[i] += v[1] * h;
+        ps.z[i] += v[2] * h;
+        if (!sc.motion.recycle || axis < 0) continue;
+        double* c = axis == 0 ? &ps.x[i] : axis == 1 ? &ps.y[i] : &ps.z[i];
+        const bool out = v[axis] > 0 ? *c > m.hi(axis) : *c < m.lo(axis);
+        if (!out) continue;
+        double* T = &ps.T[i * ps.n_shell];
+        exits.push_back({t + h, ps.surface_T(i)});
+        res.recycled_out += p.shells[s]->enthalpy(ps.r[i], T);
+        *c += v[axis] > 0 ? -length : length;
+        for (int k = 0; k < ps.n_shell; ++k) T[k] = sc.motion.inlet_temperature;
+        res.recycled_in += p.shells[s]->enthalpy(ps.r[i], T);
+        ++ps.passes[i];
+      }
+    }
+    t += h;
+    res.steps = step + 1;
+
+    // Windows for the steady-state criterion and the window-mean heat rates.
+    const double meanT = mean_surface_T(p);
+    window_sum += meanT * h;
+    ++window_steps;
+    if (t - window_start >= res.window * (1 - 1e-9)) {
+      res.previous_window_mean_T = res.last_window_mean_T;
+      res.last_window_mean_T = window_sum / (t - window_start);
+      const double len = t - window_start;
+      res.heat_window = {window_energy.rad / len, window_energy.conv / len, window_energy.conv_gain / len,
+                         window_energy.conv_loss / len, 0.0};
+      ++windows_done;
+      window_sum = 0;
+      window_steps = 0;
+      window_start = t;
+      window_energy = {};
+      if (sc.time.until_steady && windows_done >= 2 &&
+          std::abs(res.last_window_mean_T - res.previous_window_mean_T) < sc.time.steady_tolerance) {
+        res.steady = true;
+      }
+    }
+    if (hooks.progress) hooks.progress(t, sc.time.end, meanT);
+    while (next_output < outputs.size() && outputs[next_output] <= t * (1 + 1e-12)) {
+      if (hooks.snapshot) hooks.snapshot(t);
+      ++next_output;
+    }
+    if (res.steady) break;
+  }
+  if (windows_done == 0) {  // run shorter than a window: report the whole run
+    res.last_window_mean_T = window_sum / std::max(t - window_start, 1e-300);
+    const double len = std::max(t - window_start, 1e-300);
+    res.heat_window = {window_energy.rad / len, window_energy.conv / len, window_energy.conv_gain / len,
+                       window_energy.conv_loss / len, 0.0};
+  }
+  res.time = t;
+  res.particle_enthalpy_change = particle_enthalpy(p) - H_start;
+
+  // Outlet statistics over the last window (or the whole run).
+  std::vector<double> sel;
+  for (const auto& e : exits)
+    if (e.t > t - res.window) sel.push_back(e.T);
+  if (sel.empty())
+    for (const auto& e : exits) sel.push_back(e.T);
+  res.outlet_count = sel.size();
+  if (!sel.empty()) {
+    double s1 = 0;
+    for (double x : sel) s1 += x;
+    res.outlet_mean_T = s1 / double(sel.size());
+    double s2 = 0;
+    for (double x : sel) s2 += (x - res.outlet_mean_T) * (x - res.outlet_mean_T);
+    res.outlet_std_T = std::sqrt(s2 / double(sel.size()));
+  }
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace granrad

@@ -1,0 +1,61 @@
+#pragma once
+// The time loop of a scene with particles (issue 3, item 6). Per step of length dt:
+//   1. particle <-> cell overlaps and porosity for the current positions;
+//   2. radiation (every radiation.every steps): the RTE with the medium's and the particles'
+//      absorption and emission (Eqs. 14-17);
+//   3. each particle's surface heat, linear in its surface temperature: radiation (Eq. 18,
+//      linearised), convection (Eqs. 7-10);
+//   4. shell conduction of every particle (Eq. 6), which integrates that heat;
+//   5. heat by mechanism, energy accounting, divergence checks (non-finite or non-positive
+//      temperature stops the run with a message);
+//   6. motion at the prescribed velocity; particles leaving through the outlet face re-enter
+//      through the inlet face at the inlet temperature (all shells), keeping their id.
+// Stops at time.end, or earlier at a statistically steady state when time.until_steady:
+// windows of length W (time.steady_window, default one residence time L/|u_p|, or end/10
+// without motion) are averaged; steady when the window-mean surface temperature of all
+// particles changes by less than time.steady_tolerance [K] between two consecutive windows.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "reference/driver/problem.hpp"
+
+namespace granrad {
+
+struct MechanismHeat {
+  double rad = 0, conv = 0, conv_gain = 0, conv_loss = 0, contact = 0;  // [W] or [J]
+};
+
+struct TransientResult {
+  int steps = 0;
+  double time = 0;             // [s] reached
+  bool steady = false;         // stopped by the steady-state criterion
+  double window = 0;           // [s] averaging window W
+  double last_window_mean_T = 0, previous_window_mean_T = 0;  // [K]
+  RadiationStats radiation;    // last radiation solve
+  int radiation_solves = 0;
+  int radiation_iterations = 0;  // summed over solves
+  MechanismHeat heat_last;     // rates of the last step [W]
+  MechanismHeat heat_window;   // mean rates over the last window [W]
+  MechanismHeat energy;        // time integrals over the run [J]
+  // Energy accounting over the run [J].
+  double particle_enthalpy_change = 0;  // of the particles in the box (recycling included)
+  double recycled_out = 0, recycled_in = 0;  // enthalpy carried out and brought in
+  double walls_net = 0;                  // integral of sum of wall Q_net
+  double medium_net = 0;                 // integral of the grey medium's own net absorption
+  double rte_particles = 0;              // integral of what the RTE lost to the particles
+  // Outlet statistics: surface temperature of particles as they leave (over the last window,
+  // or over the whole run if none left in it).
+  std::size_t outlet_count = 0;
+  double outlet_mean_T = 0, outlet_std_T = 0;
+  double seconds = 0;          // wall time
+};
+
+struct TransientHooks {
+  std::function<void(double t, double end, double meanT)> progress;  // after each step
+  std::function<void(double t)> snapshot;  // at the scene's output times
+};
+
+TransientResult run_transient(Problem& p, const TransientHooks& hooks = {});
+
+}  // namespace granrad

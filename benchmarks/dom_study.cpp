@@ -209,6 +209,7 @@ void study_patch(const fs::path& out) {
   const double T = 1000.0, Eb = sigma_sb * T * T * T * T;
   const std::vector<QuadChoice> quads = {fv(2, 1), fv(4, 3), fv(8, 6), fv(16, 12), sn(4), sn(8)};
   auto f = open_csv(out, "patch_map.csv");
+  f.precision(6);
   f << "quadrature,directions,N,x,y,q_in_over_Eb,exact_over_Eb\n";
   auto g = open_csv(out, "patch_summary.csv");
   g << "quadrature,directions,N,Q_wall_dom_over_Eb,Q_wall_exact_over_Eb,err_Q_wall,line_rms_rel_err,line_max_over_exact,"
@@ -312,6 +313,7 @@ struct BoxSlabFraction {
   double gap = 0.1, thick = 0.1;  // free space above the slab, slab thickness [m]
   double kappa = 83.4;            // slab absorption [1/m]
   bool view = false;              // instead: view factor from the top wall to the slab's top face
+  bool bottom = false;            // instead: the fraction reaching the bottom wall (through the slab)
   Gauss gth = gauss_legendre(20);
   double point(double px, double pz) const {
     std::array<double, 4> corner;
@@ -339,6 +341,10 @@ struct BoxSlabFraction {
       if (cz < 0) d = std::min(d, c.pz / -cz);
       const double t1 = std::atan2(d, S.gap), t2 = std::atan2(d, S.gap + S.thick);
       if (S.view) return 0.5 * std::sin(t1) * std::sin(t1);
+      if (S.bottom) {  // crosses the slab and the free space below it: theta < atan(d / 0.3)
+        const double mu3 = (S.gap + S.thick + S.gap) / std::hypot(d, S.gap + S.thick + S.gap), t = S.kappa * S.thick;
+        return exact::En(3, t) - mu3 * mu3 * exact::En(3, t / mu3);
+      }
       const double A = polar_piece(S.kappa * S.thick, std::cos(t2));
       const double B = integrate(S.gth, t2, t1, [&](double th) {
         const double l = d / std::sin(th) - S.gap / std::cos(th);
@@ -451,6 +457,14 @@ void study_box(const fs::path& out) {
     e << "default,F_view_top_to_slab_top," << Fv << ",closed form " << Fv_closed << '\n';
     e << "default,F_abs_top_to_slab," << F6 << ",4-point panels " << F4 << '\n';
     e << "default,Q_slab," << Q << ",W\n";
+    BoxSlabFraction bb = bf;
+    bb.bottom = true;
+    const double Fb = bb.mean(6), Fb4 = bb.mean(4);
+    const double Qb = eps * sigma_sb * (std::pow(Ttop, 4) - std::pow(T0, 4)) * 0.4 * 0.1 * Fb;
+    std::fprintf(stderr, "  exact: fraction of the top wall's emission reaching the bottom wall %.6e (4-point %.6e); "
+                 "Q_ymin %.4f W\n", Fb, Fb4, Qb);
+    if (std::abs(Fb - Fb4) > 1e-4 * Fb) throw std::runtime_error("box bottom integral fails its check");
+    e << "default,Q_ymin," << Qb << ",W\n";
     // the infinitely-fine-mesh limit per quadrature
     const double scale = eps * sigma_sb * (std::pow(Ttop, 4) - std::pow(T0, 4)) * 0.4 * 0.1;
     std::vector<QuadChoice> all = quads;

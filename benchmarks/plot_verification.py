@@ -168,9 +168,9 @@ def box_reference(rows, variant):
 def box_exact():
     path = os.path.join(RESULTS, "box_exact.csv")
     if not os.path.exists(path):
-        return None, {}
+        return {}, {}
     ex = read("box_exact.csv")
-    q = [r["value"] for r in ex if r["quantity"] == "Q_slab"][0]
+    q = {r["quantity"]: r["value"] for r in ex if r["quantity"] in ("Q_slab", "Q_ymin")}
     lim = {r["quantity"].replace("Q_slab_ray_limit ", ""): r["value"] for r in ex
            if r["quantity"].startswith("Q_slab_ray_limit")}
     return q, lim
@@ -197,9 +197,10 @@ def plot_box():
                     ax.semilogx([r["directions"] for r in s], v, ls=ls, color=colour,
                                 marker="o" if fam == "fvdom" else "s", ms=3, label=lab)
             ax.plot([ref["directions"]], [0], "k*", ms=9, label=f"reference {REF}, h = 0.005 m")
-            if col == "Q_slab" and variant == "default" and q_exact:
-                ax.axhline(100 * (q_exact - ref[col]) / ref[col], color="k", lw=1.5, label="exact")
-                lims = [(d, v) for d, v in q_limit.items() if d.startswith("fvdom") and d.endswith(" z")]
+            if variant == "default" and col in q_exact:
+                ax.axhline(100 * (q_exact[col] - ref[col]) / ref[col], color="k", lw=1.5, label="exact")
+            if col == "Q_slab" and variant == "default" and q_limit:
+                lims = [(d, v) for d, v in q_limit.items() if d.startswith("fvdom") and d.endswith(" z") and v > 0]
                 dd = [int(4 * np.prod([int(t) for t in d.split()[1].split("x")])) for d, _ in lims]
                 ax.semilogx(dd, [100 * (v - ref[col]) / ref[col] for _, v in lims], "kx", ms=6,
                             label="fvdom axis z, mesh limit h -> 0")
@@ -229,8 +230,8 @@ def plot_box():
             ax.semilogx([r["h"] for r in s], [r["Q_slab"] for r in s], ms=4, label=lab, **st)
             if variant == "default" and lab in q_limit:
                 ax.plot([0.001], [q_limit[lab]], marker="x", color=st["color"], ms=7)
-        if variant == "default" and q_exact:
-            ax.axhline(q_exact, color="k", lw=1.5, label=f"exact {q_exact:.0f} W")
+        if variant == "default" and "Q_slab" in q_exact:
+            ax.axhline(q_exact["Q_slab"], color="k", lw=1.5, label=f"exact {q_exact['Q_slab']:.0f} W")
             ax.text(0.001, ax.get_ylim()[1], "x: h -> 0 limit\nof each quadrature", fontsize=7, va="top")
         ax.set_xlabel("cell size h [m]")
         ax.set_ylabel("heat absorbed by the slab [W]")
@@ -263,7 +264,7 @@ def plot_cost():
     axes[1].set_ylabel("RMS over all wall faces of the relative flux error [%]")
     for ax in axes:
         ax.set_xlabel("solve time [s] (reference backend, 1 thread; floored at 1e-4 s)")
-    fig.legend(*axes[0].get_legend_handles_labels(), fontsize=7, ncol=7, loc="lower center", bbox_to_anchor=(0.5, -0.08),
+    fig.legend(*axes[0].get_legend_handles_labels(), fontsize=7, ncol=7, loc="lower center", bbox_to_anchor=(0.5, -0.17),
                title="quadrature (directions); points along each line: 10, 20, 40, 80 cells per edge")
     fig.suptitle("Isothermal grey cube (kappa L = 1) with cold black walls: accuracy against run time")
     save(fig, "cost_error_time.png")

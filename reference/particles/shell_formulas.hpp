@@ -16,10 +16,18 @@
 //   (m_i/dt) dT_i - theta L_i(dT) = F_i(T),   m_i = rho c V_i.
 // Tridiagonal, symmetric: diagonal b_i = m_i/dt + theta (C_{i-1} + C_i) [+ theta H, outermost],
 // off-diagonal e_i = -theta C_i between i and i+1; strictly diagonally dominant for dt > 0, so
-// the Thomas algorithm needs no pivoting. The increment form keeps the solve's round-off
-// relative to dT rather than to T (the energy balance is then closed to round-off of the
-// increments), and T' = T + dT.
+// the Thomas algorithm needs no pivoting (the increment form keeps its round-off relative to
+// dT rather than to T).
 // Q_eff = Q0 - H (T_p + theta dT_p) = Q0 - H (theta T_p' + (1 - theta) T_p).
+// Conservative update: from the solved dT, the step's flux through each interface,
+//   f_i = C_i [(T_{i+1} - T_i) + theta (dT_{i+1} - dT_i)]   (from shell i+1 into shell i),
+// is computed once and applied with opposite signs to both shells, and Q_eff to the outermost:
+//   T_i' = T_i + dt (f_i - f_{i-1} [+ Q_eff for i = N-1]) / m_i.
+// This is T + dT up to the solver's residual (dt r_i/m_i, far below the discretisation error),
+// but the sum over shells telescopes, so sum_i m_i (T_i' - T_i) = dt Q_eff holds to the rounding
+// of the update itself, independently of the Thomas solve's residual, which would otherwise
+// enter the balance amplified by the cell Fourier number alpha dt/dr^2 (up to ~1e5 for a
+// graphite pebble at dt = 5 s).
 #include <cstddef>
 
 #include "reference/core/constants.hpp"
@@ -102,8 +110,15 @@ inline double step_particle(int n, double theta, double rho_c, const Conductivit
   }
   // Back substitution: d becomes dT.
   for (int i = n - 2; i >= 0; --i) d[i] -= c[i] * d[i + 1];
+  // Conservative update: each interface flux of the step, f_i = theta F(T') + (1 - theta) F(T)
+  // from shell i+1 into shell i, is evaluated once (over C_i) and applied to both shells.
+  for (int i = 0; i + 1 < n; ++i) C[i] *= (T[i + 1] - T[i]) + theta * (d[i + 1] - d[i]);
   const double Qeff = Q0 - H * (T[n - 1] + theta * d[n - 1]);
-  for (int i = 0; i < n; ++i) T[i] += d[i];
+  for (int i = 0; i < n; ++i) {
+    double net = (i + 1 < n) ? C[i] : Qeff;
+    if (i > 0) net -= C[i - 1];
+    T[i] += dt * net / (rho_c * shell_volume(i, dr));
+  }
   return Qeff;
 }
 

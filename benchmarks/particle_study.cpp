@@ -403,6 +403,20 @@ void study_stability() {
       std::cerr << "stability lumped " << lin << " dt/tau " << f << ": " << r.status << ", max err " << r.max_err
                 << " K, late amplitude " << r.late_amp << " K\n";
     }
+  // Trajectories for the chart: the first 40 steps of a few runs.
+  {
+    auto ot = open_csv("particle_stability_traces.csv", "linearization,dt_over_tau,step,t_over_tau,T");
+    for (auto [lin, f] : std::vector<std::pair<std::string, double>>{
+             {"explicit", 0.9}, {"explicit", 1.8}, {"explicit", 2.2}, {"explicit", 3.0}, {"explicit", 3.4},
+             {"implicit", 1.0}, {"implicit", 10.0}}) {
+      const double dt = f * tau;
+      auto tr = run_trace(enclosure(L_enc, 3, T0_enc, R, Ti_enc, lumped_mat, 3, "consistent", lin, dt, 40 * dt));
+      ot << lin << "," << f << ",0,0," << Ti_enc << "\n";
+      for (std::size_t n = 0; n < tr.t.size(); ++n)
+        ot << lin << "," << f << "," << n + 1 << "," << tr.t[n] / tau << "," << tr.Ts[n] << "\n";
+      if (tr.failed) ot << lin << "," << f << "," << tr.t.size() + 1 << "," << (tr.t.size() + 1) * f << ",nan\n";
+    }
+  }
   // (ii) the paper's wood sphere (R = 5 mm, k = 0.19, 40 shells; Bi_rad ~ 5, not lumped):
   // status only, dt in units of the lumped tau of the same sphere.
   const Material wood = make_material(700, 1500, 0.19, 0.85);

@@ -8,7 +8,9 @@
 //         = [g_i/k_i + h_i/k_{i+1}] / (4 pi dr),
 //   g_i = 1/(i+1/2) - 1/(i+1) = 1/(2 (i+1/2)(i+1)),  h_i = 1/(i+1) - 1/(i+3/2) = 1/(2 (i+1)(i+3/2))
 // (C_i couples node i and node i+1; the bracket differences are evaluated in closed form, which
-// avoids the cancellation of 1/r_i - 1/r_{i+1/2} for large i).
+// avoids the cancellation of 1/r_i - 1/r_{i+1/2} for large i, and the whole expression is put
+// over one division, shell_conductance below). Divisions per shell: C_i, the Thomas pivot and the
+// update (the hot loop is division-bound).
 //
 // Theta scheme (shell_conduction.hpp) written for the increment dT = T' - T, which is the same
 // equation: with F_i(T) the net inflow of shell i (conduction + Q0 - H T_p for the outermost),
@@ -45,18 +47,19 @@ inline double shell_volume(int i, double dr) {
 }
 
 // Conductance between nodes i and i+1 [W/K] (exact steady spherical shell, split at the
-// interface (i+1) dr), k_i, k_ip1 the conductivities of the two shells [W/(m K)].
+// interface (i+1) dr), k_i, k_ip1 the conductivities of the two shells [W/(m K)]. With x, y, z
+// = i + 1/2, i + 1, i + 3/2: g/k_i + h/k_ip1 = (z k_ip1 + x k_i)/(2 x y z k_i k_ip1), so
+//   C_i = 8 pi dr x y z k_i k_ip1 / (z k_ip1 + x k_i)   (one division).
 inline double shell_conductance(int i, double dr, double k_i, double k_ip1) {
   const double x = i + 0.5, y = i + 1.0, z = i + 1.5;
-  const double g = 0.5 / (x * y), h = 0.5 / (y * z);
-  return 4.0 * pi * dr / (g / k_i + h / k_ip1);
+  return 8.0 * pi * dr * (x * y * z) * (k_i * k_ip1) / (z * k_ip1 + x * k_i);
 }
 
 // Half-shell conductance from the outermost node r_{N-1} to the surface R [W/K]:
-// C_s = 4 pi k / (1/r_{N-1} - 1/R) = 4 pi k dr / (1/(N - 1/2) - 1/N).
+// C_s = 4 pi k / (1/r_{N-1} - 1/R) = 4 pi k dr / (1/(N - 1/2) - 1/N) = 8 pi k dr (N - 1/2) N.
 inline double surface_conductance(int n, double dr, double k_outer) {
   const double x = n - 0.5, y = n;
-  return 4.0 * pi * dr * k_outer / (0.5 / (x * y));
+  return 8.0 * pi * dr * (x * y) * k_outer;
 }
 
 // Advance one particle by dt: T (n temperatures, 0 = centre) is overwritten by T'. rho_c [J/(m^3 K)],
@@ -66,8 +69,9 @@ inline double surface_conductance(int n, double dr, double k_outer) {
 inline double step_particle(int n, double theta, double rho_c, const Conductivity& k, double dt, double R, double Q0,
                             double H, double* T, double* scratch) {
   const double dr = R / n;
-  double* C = scratch;          // C[i], i = 0..n-2: conductance between i and i+1
-  double* b = scratch + n;      // diagonal, then the Thomas pivots w_i
+  const double c_dt = rho_c / dt;  // m_i/dt = c_dt V_i
+  double* C = scratch;          // C[i], i = 0..n-2: conductance between i and i+1, then the flux f_i
+  double* b = scratch + n;      // diagonal
   double* d = scratch + 2 * n;  // right-hand side F_i(T), then d'_i, then dT_i
   double* c = scratch + 3 * n;  // c'_i = e_i / w_i
   // Conductances from the lagged k(T).
@@ -79,7 +83,7 @@ inline double step_particle(int n, double theta, double rho_c, const Conductivit
   }
   // Assemble: b_i, F_i(T).
   for (int i = 0; i < n; ++i) {
-    double diag = rho_c * shell_volume(i, dr) / dt;
+    double diag = c_dt * shell_volume(i, dr);
     double F = 0.0;
     if (i > 0) {
       diag += theta * C[i - 1];
@@ -88,8 +92,7 @@ inline double step_particle(int n, double theta, double rho_c, const Conductivit
     if (i + 1 < n) {
       diag += theta * C[i];
       F += C[i] * (T[i + 1] - T[i]);
-    }
-    if (i + 1 == n) {
+    } else {
       diag += theta * H;
       F += Q0 - H * T[i];
     }
@@ -105,8 +108,9 @@ inline double step_particle(int n, double theta, double rho_c, const Conductivit
       w -= e * c[i - 1];
       rhs -= e * d[i - 1];
     }
-    d[i] = rhs / w;
-    if (i + 1 < n) c[i] = -theta * C[i] / w;
+    const double inv_w = 1.0 / w;
+    d[i] = rhs * inv_w;
+    if (i + 1 < n) c[i] = -theta * C[i] * inv_w;
   }
   // Back substitution: d becomes dT.
   for (int i = n - 2; i >= 0; --i) d[i] -= c[i] * d[i + 1];
@@ -117,7 +121,7 @@ inline double step_particle(int n, double theta, double rho_c, const Conductivit
   for (int i = 0; i < n; ++i) {
     double net = (i + 1 < n) ? C[i] : Qeff;
     if (i > 0) net -= C[i - 1];
-    T[i] += dt * net / (rho_c * shell_volume(i, dr));
+    T[i] += net / (c_dt * shell_volume(i, dr));
   }
   return Qeff;
 }

@@ -43,6 +43,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "reference/particles/shell_conduction.hpp"
 #include "reference/particles/shell_formulas.hpp"
 
@@ -421,7 +423,8 @@ TEST_CASE("STUDY: time orders, exact-solution checks, energy, big steps (prints)
         prev = T;
         std::printf(" %.4g", T[39] - T_inf);
       }
-      std::printf("; violations bound %.3e time %.3e space %.3e\n", bound, time, space);
+      std::printf("; violations bound %.3e time %.3e space %.3e; centre T_inf - T_0 %.3e\n", bound, time, space,
+                  T_inf - hist.back()[0]);
     }
 }
 
@@ -668,12 +671,12 @@ TEST_CASE("energy: enthalpy change = dt sum Q_eff to round-off, constant k and g
     double dt;
     double min_rise;  // [K], below the measured smallest mean rise
   };
-  const std::vector<Run> runs = {{graphite(), TimeScheme::backward_euler, 0.5, 500},  // total 1.6e-14, per step 5.8e-16
-                                 {graphite(), TimeScheme::backward_euler, 5.0, 500},  // total 1.1e-15, per step 4.7e-16
-                                 {graphite(), TimeScheme::crank_nicolson, 0.5, 500},  // total 2.4e-15, per step 6.5e-16
-                                 {graphite(), TimeScheme::crank_nicolson, 2.0, 500},  // total 1.1e-15, per step 4.9e-16
+  const std::vector<Run> runs = {{graphite(), TimeScheme::backward_euler, 0.5, 500},  // total 1.6e-14, per step 6.5e-16
+                                 {graphite(), TimeScheme::backward_euler, 5.0, 500},  // total 1.1e-15, per step 4.4e-16
+                                 {graphite(), TimeScheme::crank_nicolson, 0.5, 500},  // total 1.9e-15, per step 5.9e-16
+                                 {graphite(), TimeScheme::crank_nicolson, 2.0, 500},  // total 1.1e-15, per step 5.6e-16
                                  {test_material(), TimeScheme::backward_euler, 0.5, 250},  // total 1.5e-15, per step 5.1e-16
-                                 {test_material(), TimeScheme::crank_nicolson, 0.5, 250}};  // total 1.5e-15, per step 5.3e-16
+                                 {test_material(), TimeScheme::crank_nicolson, 0.5, 250}};  // total 1.9e-15, per step 5.2e-16
   for (const Run& r : runs) {
     INFO((r.scheme == TimeScheme::crank_nicolson ? "CN" : "BE") << ", dt = " << r.dt << " s, k coefficients "
                                                                  << r.m.conductivity.coeffs.size());
@@ -735,12 +738,16 @@ TEST_CASE("stability: backward Euler is monotone and bounded at any dt; Crank-Ni
         }
         prev = T;
       }
-      // measured (bound, time, space): 0, 0, 0 at dFo = 0.5; 1.2e-8, 1.8e-8, 5.5e-9 K at dFo = 1e3
-      const double tol = dFo > 1 ? 1e-7 : 1e-11;
+      // Tolerance: 10 eps T_inf alpha dt/dr^2 (the rounding scale above) = 2.3e-9 K at dFo = 0.5,
+      // 4.6e-6 K at dFo = 1e3. Measured (bound, time, space): 0, 0, 0 at dFo = 0.5 and
+      // 1.2e-8, 7.4e-8, 8.0e-8 K at dFo = 1e3 (3e-11 .. 6e-11 relative).
+      const double fourier_cell = dFo * 40.0 * 40.0;
+      const double tol = 10 * std::numeric_limits<double>::epsilon() * T_inf * fourier_cell;
       CHECK(bound <= tol);
       CHECK(time <= tol);
       CHECK(space <= tol);
-      CHECK(hist.back()[0] > T_inf - (dFo > 1 ? 1e-6 : 5.0));  // and approaches T_inf
+      // and the centre approaches T_inf: measured 4.1e-3 K below (dFo = 0.5), 2.3e-13 K above (1e3)
+      CHECK(std::abs(hist.back()[0] - T_inf) < (dFo > 1 ? 1e-9 : 0.01));
     }
   }
   SECTION("Crank-Nicolson, Bi = 10, dt = 0.5 R^2/alpha: documented oscillation") {
@@ -791,4 +798,58 @@ TEST_CASE("ShellConduction validates its inputs", "[shell][validation]") {
   // Surface temperature: the half-shell extrapolation, T_s = T_p + Q_eff/C_s.
   const double Cs = 4 * pi * k0 / (1.0 / (3.5 * R0 / 4) - 1.0 / R0);
   CHECK(sc.surface_temperature(R0, T.data(), 2.0) == Approx(300.0 + 2.0 / Cs).epsilon(1e-14));
+}
+
+// ------------------------------------------------------- the documented discretisation ----
+
+TEST_CASE("one step equals an independent dense solve of the equations of shell_conduction.hpp", "[shell][scheme]") {
+  // Built here from the header's text, not from shell_formulas.hpp: V_i = 4 pi/3 ((i+1)^3 - i^3)
+  // dr^3, 1/C = (1/r_i - 1/r_{i+1/2})/(4 pi k_i) + (1/r_{i+1/2} - 1/r_{i+1})/(4 pi k_{i+1}) with
+  // k_i = k(T_i) at the start of the step, rho c V_i (T_i' - T_i)/dt = theta F_i(T') +
+  // (1 - theta) F_i(T), surface Q0 - H T_p into the outermost shell; solved with Eigen's LU in the
+  // direct (not increment) form. Graphite k(T) over a steep profile, so the lagging matters.
+  const Material m = graphite();
+  for (TimeScheme scheme : {TimeScheme::backward_euler, TimeScheme::crank_nicolson})
+    for (int N : {1, 2, 5, 17}) {
+      INFO((scheme == TimeScheme::crank_nicolson ? "CN" : "BE") << ", N = " << N);
+      ShellConduction sc(m, N, scheme);
+      const double theta = sc.theta(), R = 0.02, dt = 3.0, dr = R / N, A = 4 * pi * R * R;
+      const double H = A * 150.0, Q0 = H * 1100.0 + A * 2e4;
+      std::vector<double> T0(N);
+      for (int i = 0; i < N; ++i) T0[i] = 350.0 + 600.0 * double(i * i) / double(N * N);
+      Eigen::MatrixXd M = Eigen::MatrixXd::Zero(N, N);  // F(T) = M T + s
+      Eigen::VectorXd src = Eigen::VectorXd::Zero(N), cap(N), T = Eigen::Map<const Eigen::VectorXd>(T0.data(), N);
+      for (int i = 0; i < N; ++i) {
+        cap[i] = m.density * m.heat_capacity * 4.0 * pi / 3.0 * (std::pow(i + 1.0, 3) - std::pow(double(i), 3)) *
+                 dr * dr * dr / dt;
+        if (i + 1 < N) {
+          const double ri = (i + 0.5) * dr, rf = (i + 1.0) * dr, rn = (i + 1.5) * dr;
+          const double C = 1.0 / ((1 / ri - 1 / rf) / (4 * pi * m.conductivity(T0[i])) +
+                                  (1 / rf - 1 / rn) / (4 * pi * m.conductivity(T0[i + 1])));
+          M(i, i) -= C;
+          M(i, i + 1) += C;
+          M(i + 1, i + 1) -= C;
+          M(i + 1, i) += C;
+        }
+      }
+      M(N - 1, N - 1) -= H;
+      src[N - 1] = Q0;
+      const Eigen::MatrixXd lhs = Eigen::MatrixXd(cap.asDiagonal()) - theta * M;
+      const Eigen::VectorXd rhs = cap.asDiagonal() * T + (1 - theta) * (M * T) + src;
+      const Eigen::VectorXd Tn = lhs.partialPivLu().solve(rhs);
+      const double Qeff_dense = Q0 - H * (theta * Tn[N - 1] + (1 - theta) * T0[N - 1]);
+      std::vector<double> Ts = T0;
+      double Qeff = 0;
+      sc.step(dt, 1, &R, &Q0, &H, Ts.data(), &Qeff);
+      double d = 0;
+      for (int i = 0; i < N; ++i) d = std::max(d, std::abs(Ts[i] - Tn[i]) / Tn[i]);
+      // Two different solvers, each accurate to ~eps times the cell Fourier number (280 at N = 17):
+      // measured 1.4e-16, 2.3e-16, 2.5e-15, 4.9e-14 (BE, N = 1, 2, 5, 17), 0 .. 3.2e-14 (CN).
+      CHECK(d <= 2e-13);
+      CHECK(Qeff == Approx(Qeff_dense).epsilon(1e-13));  // measured <= 7.2e-15
+      // the surface extrapolation of the header: T_s = T_p + Q_eff/C_s, C_s = 4 pi k_{N-1}/(1/r_{N-1} - 1/R)
+      const double Cs = 4 * pi * m.conductivity(Ts[N - 1]) / (1 / ((N - 0.5) * dr) - 1 / R);
+      CHECK(sc.surface_temperature(R, Ts.data(), Qeff) == Approx(Ts[N - 1] + Qeff / Cs).epsilon(1e-14));
+      CHECK(sc.enthalpy(R, Ts.data()) == Approx((cap.array() * dt * Tn.array()).sum()).epsilon(1e-13));
+    }
 }

@@ -227,8 +227,9 @@ void study_lumped() {
   // Bias of G in the particle's cell against a_p h, from single DOM solves.
   {
     auto os = open_csv("particle_bias.csv", "N,h,R,eq18,phi,a_p,a_p_h,b_measured,b_formula,b_over_aph");
-    for (double R : {0.001, 0.004, 0.01, 0.02, 0.04})
-      for (int N : {3, 5, 9})
+    // (N = 15, R = 5 mm: the paper's 0.02 m cells and 5 mm spheres.)
+    for (double R : {0.001, 0.004, 0.005, 0.01, 0.02, 0.04})
+      for (int N : {3, 5, 9, 15})
         for (std::string eq18 : {"consistent", "paper"}) {
           const double h = L_enc / N;
           if (R >= 0.5 * h) continue;

@@ -7,7 +7,7 @@
 namespace granrad {
 
 ShellConductionOmp::ShellConductionOmp(const Material& material, int n_shell, TimeScheme scheme)
-    : ShellConduction(material, n_shell, scheme), stride_((shell::scratch_size(n_shell) + 7) / 8 * 8) {
+    : ShellConduction(material, n_shell, scheme), stride_((shell::scratch_size(n_shell) + 7) / 8 * 8 + 8) {
   reserve_threads(omp_get_max_threads());
 }
 

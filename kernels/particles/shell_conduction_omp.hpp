@@ -5,8 +5,9 @@
 // particle's result depends only on its own inputs, so T and Q_eff are bitwise the reference's
 // at any thread count.
 //
-// Scratch: one block of 4 n_shell doubles per thread, each padded to a multiple of 64 bytes
-// (no false sharing between neighbouring blocks), allocated at construction for
+// Scratch: one block of 4 n_shell doubles per thread, padded to a multiple of 64 bytes plus one
+// 64-byte line (so neighbouring blocks never share a cache line, whatever the alignment of the
+// vector's storage), allocated at construction for
 // omp_get_max_threads() threads. step() allocates nothing unless the thread count has grown
 // beyond every earlier call's (then the scratch grows once).
 #include <vector>
@@ -25,7 +26,7 @@ class ShellConductionOmp final : public ShellConduction {
  private:
   void reserve_threads(int threads);
 
-  std::size_t stride_ = 0;  // doubles per thread block (>= 4 n_shell, multiple of 8)
+  std::size_t stride_ = 0;  // doubles per thread block (4 n_shell rounded up to a multiple of 8, + 8)
   std::vector<double> thread_scratch_;
 };
 

@@ -8,7 +8,8 @@
 // - convection (T_i = 300 K, T_inf = 1300 K, Bi = h R/k): theta = (T - T_inf)/(T_i - T_inf) =
 //   sum_n C_n exp(-zeta_n^2 Fo) sin(zeta_n r*)/(zeta_n r*),
 //   C_n = 4 [sin zeta_n - zeta_n cos zeta_n]/[2 zeta_n - sin(2 zeta_n)], 1 - zeta_n cot zeta_n = Bi,
-//   zeta_n in ((n-1) pi, n pi) (Incropera & DeWitt, Fundamentals of Heat and Mass Transfer, 5.6.2);
+//   zeta_n in ((n-1) pi, n pi) (Incropera, DeWitt et al., Fundamentals of Heat and Mass Transfer,
+//   section 5.6, the exact solution for the sphere);
 // - constant flux q into the sphere from T_0 (Carslaw & Jaeger, Conduction of Heat in Solids,
 //   2nd ed., section 9.3, sphere 0 <= r < a with constant flux F at r = a):
 //   (T - T_0)/(q R/k) = 3 Fo + r*^2/2 - 3/10 - (2/r*) sum_n exp(-alpha_n^2 Fo) sin(alpha_n r*)/(alpha_n^2 sin alpha_n),
@@ -16,14 +17,14 @@
 //   satisfies the PDE, the flux boundary condition and the zero initial condition numerically, and
 //   its volume mean is 3 Fo (test "exact solutions").
 //
-// Findings of the study (this code, Release build, 2026-12; measured values beside each check):
+// Findings of the study (this code, Release build, 2026-12-13; measured values beside each check):
 // - With the surface heat applied at the outermost node as the paper does (Q = A h (T_inf - T_p),
 //   i.e. Q0 = A h T_inf, H = A h), the scheme is FIRST order in N_shell: T_p sits dr/2 inside the
-//   surface, so the sphere sees an effective Bi/(1 + Bi/(2N)). Observed order 0.99-1.01 at the
-//   outer node for Bi = 1, 10, 1.0-1.1 for Bi = 0.1 (N = 80 -> 160).
+//   surface, so the sphere sees an effective Bi/(1 + Bi/(2N)). Observed order 0.98-1.00 at the
+//   outer node for Bi = 1, 10 and 1.01-1.08 for Bi = 0.1 (N = 80 -> 160, Fo = 0.05, 0.2, 1).
 // - Putting the half-shell resistance in series with the film, H = A h C_s/(C_s + A h),
 //   Q0 = H T_inf (C_s = surface_conductance, the same half shell as surface_temperature), or a
-//   prescribed flux (H = 0) restores SECOND order: outer node and extrapolated surface 1.99-2.05.
+//   prescribed flux (H = 0) restores SECOND order: outer node and extrapolated surface 1.99-2.08.
 // - The centre node converges like dr^2 ln(1/dr) (the 1/r^2 coordinate singularity): observed
 //   orders 1.59, 1.68, 1.74, 1.78 (N = 10..160, flux case, Fo = 1) against the model's
 //   log2(4 ln N/ln 2N) = 1.62, 1.70, 1.75, 1.79; the volume-weighted L2 error is exactly 2.00.

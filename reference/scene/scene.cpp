@@ -177,17 +177,18 @@ void check_spheres(const TomlTable& t, const std::string& file, const ParticleSe
       if (c[a] - reach < domain.lo[a] - slack || c[a] + reach > domain.hi[a] + slack) {
         std::ostringstream m;
         m.precision(10);
-        m << "row " << sp.row << ": particle at (" << sp.x << ", " << sp.y << ", " << sp.z << ") with r = " << sp.r
+        m << "particle at (" << sp.x << ", " << sp.y << ", " << sp.z << ") with r = " << sp.r
           << " lies outside the domain along " << ax[a] << " [" << domain.lo[a] << ", " << domain.hi[a] << "]";
-        if (file.empty()) t.fail("spheres", m.str());
-        throw InputError(file, "", m.str());
+        // Inline spheres are named by their key, counting from 0 like every array element.
+        if (file.empty()) t.fail("spheres[" + std::to_string(sp.row - 1) + "]", m.str());
+        throw InputError(file, "", "row " + std::to_string(sp.row) + ": " + m.str());
       }
     }
   }
 }
 
 ParticleSetSpec read_particles(const TomlTable& t, const std::filesystem::path& base, const Box& domain, int index,
-                               bool recycle) {
+                               bool recycle, double inlet_temperature) {
   ParticleSetSpec ps;
   ps.name = t.get_string("name", "set" + std::to_string(index));
   const bool from_file = t.has("packing"), inline_ = t.has("spheres");
@@ -219,6 +220,19 @@ ParticleSetSpec read_particles(const TomlTable& t, const std::filesystem::path& 
   require_choice(t, "scheme", ps.scheme, {"backward_euler", "crank_nicolson"});
   if (t.has("velocity")) ps.velocity = t.get_vec3("velocity");
   ps.material = read_material(t.get_table("material"));
+  // The shell conduction needs k_p(T) > 0: a conductivity polynomial must at least be
+  // positive at the temperatures the particles start (and re-enter) at.
+  auto check_k = [&](double T, const std::string& what) {
+    const double k = ps.material.conductivity(T);
+    if (!(k > 0))
+      throw InputError(t.file(), t.key_path("material.conductivity"),
+                       "k(T) = " + show(k) + " W/(m K) at " + what + " " + show(T) +
+                           " K: the conductivity must be positive");
+  };
+  for (const auto& sp : ps.spheres)
+    if (std::isfinite(sp.T)) check_k(sp.T, "the temperature of row " + std::to_string(sp.row) + ",");
+  if (!all_have_T) check_k(ps.temperature, "the set's temperature");
+  if (recycle) check_k(inlet_temperature, "the inlet temperature");
   int free_axis = -1;
   if (recycle)
     for (int a = 0; a < 3; ++a)
@@ -310,7 +324,8 @@ Scene parse_table(const toml::table& root, const std::string& source, const std:
   }
   if (top.has("particles")) {
     int index = 0;
-    for (const auto& t : top.get_tables("particles")) s.particles.push_back(read_particles(t, base, s.domain, index++, s.motion.recycle));
+    for (const auto& t : top.get_tables("particles"))
+      s.particles.push_back(read_particles(t, base, s.domain, index++, s.motion.recycle, s.motion.inlet_temperature));
   }
   if (s.motion.recycle) {
     if (s.particles.empty()) top.fail("motion", "recycling needs particles");

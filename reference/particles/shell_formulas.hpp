@@ -29,7 +29,9 @@
 // but the sum over shells telescopes, so sum_i m_i (T_i' - T_i) = dt Q_eff holds to the rounding
 // of the update itself, independently of the Thomas solve's residual, which would otherwise
 // enter the balance amplified by the cell Fourier number alpha dt/dr^2 (up to ~1e5 for a
-// graphite pebble at dt = 5 s).
+// graphite pebble at dt = 5 s). The price: the temperatures, rather than the balance, now carry
+// that amplified rounding, ~ eps T alpha dt/dr^2 near steady state (8e-8 K at alpha dt/dr^2 =
+// 1.6e6; ~2e-12 K for a 3 cm graphite pebble, N = 40, at the paper's dt = 0.05 s; shell_test.cpp).
 #include <cstddef>
 
 #include "reference/core/constants.hpp"

@@ -26,7 +26,9 @@ if(NOT _git_rc EQUAL 0 OR GRANRAD_GIT STREQUAL "")
   set(GRANRAD_GIT "unknown")
 endif()
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+# -Wno-restrict: GCC 12 reports false positives inside std::string concatenation at -O3
+# (GCC bug 105651); nothing of ours is involved.
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-restrict)
 
 # The embedded default scene is generated from the file in data/, so both are the same text.
 set(GRANRAD_DEFAULT_SCENE ${CMAKE_SOURCE_DIR}/data/scenes/default.toml)

@@ -25,3 +25,4 @@ granrad_add_test(test_transient_equivalence equivalence/transient_equivalence_te
 granrad_add_test(test_particle_scene particles/particle_scene_test.cpp)
 granrad_add_test(test_transient_cli particles/transient_cli_test.cpp)
 granrad_add_test(test_particle_radiation cases/particle_radiation_test.cpp)
+granrad_add_test(test_motion particles/motion_test.cpp)

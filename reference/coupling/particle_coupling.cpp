@@ -29,6 +29,7 @@ void ParticleCoupling::update_geometry(const std::vector<ParticleSet>& sets) {
     set_offset_.push_back(global);
     for (std::size_t p = 0; p < s.size(); ++p, ++global) {
       start_.push_back(cell_.size());
+      if (!s.active[p]) continue;  // left the box: no longer coupled
       sphere_cell_overlaps(mesh_, s.centre(p), s.r[p], scratch_);
       double inside = 0;
       for (const auto& [c, v] : scratch_) inside += v;
@@ -73,6 +74,7 @@ void ParticleCoupling::add_radiation_sources(const std::vector<ParticleSet>& set
     const auto& ps = sets[s];
     const double eps = ps.material.emissivity;
     for (std::size_t p = 0; p < ps.size(); ++p) {
+      if (!ps.active[p]) continue;
       const double R = ps.r[p], Tp = ps.surface_T(p);
       const double Aproj = pi * R * R;                          // Eq. 17: A_proj = pi R^2
       const double emit = eps * 4.0 * pi * R * R * sigma_sb * Tp * Tp * Tp * Tp;  // Eq. 16: eps A_p sigma T_p^4
@@ -88,10 +90,10 @@ void ParticleCoupling::add_radiation_sources(const std::vector<ParticleSet>& set
 }
 
 void ParticleCoupling::radiation_heat(const std::vector<ParticleSet>& sets, std::size_t set, std::size_t p,
-                                      const std::vector<double>& G, bool consistent, bool implicit, double& Q0,
-                                      double& H) const {
+                                      const std::vector<double>& G, bool consistent, bool implicit, double Ts,
+                                      double& Q0, double& H) const {
   const auto& ps = sets[set];
-  const double eps = ps.material.emissivity, R = ps.r[p], A = 4.0 * pi * R * R, Ts = ps.surface_T(p);
+  const double eps = ps.material.emissivity, R = ps.r[p], A = 4.0 * pi * R * R;
   const double phi_p = particle_porosity(set, p);
   // (phi G)_p: consistent reading weights G by the cell porosities; the paper's multiplies
   // the interpolated G by the particle's porosity.

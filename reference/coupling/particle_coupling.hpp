@@ -23,10 +23,12 @@
 //     emission and the net flux"):  a_c and E_c carry w_pc phi_c, and
 //                          Q_p = eps A sum_c w_pc phi_c (G_c/4 - sigma T_p^4),
 //     so that sum_c (a_c G_c - E_c) V_c = sum_p Q_p exactly.
-// Linearisation of sigma T_p^4 about T* (the surface temperature at the start of the step):
+// Linearisation of sigma T_p^4 about T*:
 //   implicit: Q_p(T) = Q0 - H T with H = 4 eps A phi_p sigma T*^3 and
 //             Q0 = eps A ((phi G)_p/4 + 3 phi_p sigma T*^4)   (stable for large steps);
 //   explicit: H = 0, Q0 = Q_p(T*).
+// The time loop chooses T* (radiation.linearization, transient.hpp): "implicit" iterates T*
+// to the step's own surface temperature (Newton), "linearized" takes the start of the step.
 // Units: m, m^3, 1/m, W/m^3, W, W/K.
 #include <cstddef>
 #include <string>
@@ -56,9 +58,10 @@ class ParticleCoupling {
   // Eqs. 16-17: add the particles' absorption a [1/m] and emission E [W/m^3] to the cells.
   void add_radiation_sources(const std::vector<ParticleSet>& sets, bool consistent, std::vector<double>& a,
                              std::vector<double>& E) const;
-  // Eq. 18, linearised: Q_p(T) = Q0 - H T [W, W/K] for particle p of a set.
+  // Eq. 18, linearised about the surface temperature T* [K]: Q_p(T) = Q0 - H T [W, W/K]
+  // (implicit), or H = 0 and Q0 = Q_p(T*) (explicit).
   void radiation_heat(const std::vector<ParticleSet>& sets, std::size_t set, std::size_t p, const std::vector<double>& G,
-                      bool consistent, bool implicit, double& Q0, double& H) const;
+                      bool consistent, bool implicit, double T_star, double& Q0, double& H) const;
 
   // The cell containing a point (clamped to the mesh).
   std::size_t cell_of(double x, double y, double z) const;

@@ -15,11 +15,17 @@ namespace {
 
 // Per-set work arrays, allocated once per run.
 struct SetWork {
-  std::vector<double> Q0, H, Q0r, Hr, Q0c, Hc, Ts_before;
-  void resize(std::size_t n) {
-    for (auto* v : {&Q0, &H, &Q0r, &Hr, &Q0c, &Hc, &Ts_before}) v->assign(n, 0.0);
+  std::vector<double> Q0, H, Q0r, Hr, Q0c, Hc, Ts_before, T_lin, T_start;
+  void resize(std::size_t n, int n_shell) {
+    for (auto* v : {&Q0, &H, &Q0r, &Hr, &Q0c, &Hc, &Ts_before, &T_lin}) v->assign(n, 0.0);
+    T_start.assign(n * std::size_t(n_shell), 0.0);
   }
 };
+
+// Newton iteration of the implicit radiation term: converged when the linearisation
+// temperature moves by less than this (relative) between iterations.
+constexpr double newton_tolerance = 1e-10;
+constexpr int newton_max_iterations = 50;
 
 double particle_enthalpy(const Problem& p) {
   double h = 0;
@@ -47,7 +53,8 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
   TransientResult res;
   const bool radiation_on = sc.radiation_model != "none";
   const bool consistent = sc.coupling.eq18 == "consistent";
-  const bool implicit = sc.coupling.linearization == "implicit";
+  const bool implicit = sc.coupling.linearization != "explicit";
+  const bool newton = sc.coupling.linearization == "implicit";
   const bool convection_on = sc.convection.model != "none";
   const double dt = sc.time.dt;
 
@@ -64,7 +71,7 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
   res.window = sc.time.steady_window > 0 ? sc.time.steady_window : (speed > 0 ? length / speed : sc.time.end / 10);
 
   std::vector<SetWork> work(p.particles.size());
-  for (std::size_t s = 0; s < p.particles.size(); ++s) work[s].resize(p.particles[s].size());
+  for (std::size_t s = 0; s < p.particles.size(); ++s) work[s].resize(p.particles[s].size(), p.particles[s].n_shell);
   struct Exit { double t, T; };
   std::vector<Exit> exits;
 
@@ -121,11 +128,12 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
       auto& ps = p.particles[s];
       auto& w = work[s];
       const auto& spec = sc.particles[s];
+      const double theta = p.shells[s]->theta();
       for (std::size_t i = 0; i < ps.size(); ++i) {
         w.Ts_before[i] = ps.surface_T(i);
-        w.Q0r[i] = w.Hr[i] = w.Q0c[i] = w.Hc[i] = 0;
-        if (radiation_on) p.coupling->radiation_heat(p.particles, s, i, p.radiation->G(), consistent, implicit, w.Q0r[i], w.Hr[i]);
-        if (convection_on) {
+        w.T_lin[i] = w.Ts_before[i];
+        w.Q0c[i] = w.Hc[i] = 0;
+        if (convection_on && ps.active[i]) {
           const double R = ps.r[i], A = 4.0 * pi * R * R;
           const GasState& g = p.gas[p.coupling->cell_of(ps.x[i], ps.y[i], ps.z[i])];
           double htc = sc.convection.h;  // fixed
@@ -142,11 +150,37 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
           w.Q0c[i] = A * htc * g.temperature;  // Eq. 7: A h (T_g - T_p) = A h T_g - A h T_p
           w.Hc[i] = A * htc;
         }
-        w.Q0[i] = w.Q0r[i] + w.Q0c[i];
-        w.H[i] = w.Hr[i] + w.Hc[i];
       }
-      p.shells[s]->step(h, ps.size(), ps.r.data(), w.Q0.data(), w.H.data(), ps.T.data(), ps.Q_eff.data());
-      const double theta = p.shells[s]->theta();
+      if (newton && radiation_on) w.T_start = ps.T;  // same size: no allocation
+      // Radiation is linearised about T_lin; "implicit" iterates T_lin to the step's own
+      // (theta-weighted) surface temperature, i.e. solves the nonlinear step exactly.
+      for (int it = 1;; ++it) {
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+          w.Q0r[i] = w.Hr[i] = 0;
+          if (radiation_on && ps.active[i])
+            p.coupling->radiation_heat(p.particles, s, i, p.radiation->G(), consistent, implicit, w.T_lin[i], w.Q0r[i],
+                                       w.Hr[i]);
+          w.Q0[i] = w.Q0r[i] + w.Q0c[i];
+          w.H[i] = w.Hr[i] + w.Hc[i];
+        }
+        p.shells[s]->step(h, ps.size(), ps.r.data(), w.Q0.data(), w.H.data(), ps.T.data(), ps.Q_eff.data());
+        if (!(newton && radiation_on)) break;
+        double change = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+          const double Tth = theta * ps.surface_T(i) + (1 - theta) * w.Ts_before[i];
+          change = std::max(change, std::abs(Tth - w.T_lin[i]) / std::max(Tth, 1e-300));
+          w.T_lin[i] = Tth;
+        }
+        res.newton_iterations_max = std::max(res.newton_iterations_max, it);
+        if (change <= newton_tolerance) break;
+        if (it == newton_max_iterations || !std::isfinite(change)) {
+          std::ostringstream msg;
+          msg << "the implicit radiation coupling did not converge in " << it << " Newton iterations at t = " << t
+              << " s (relative change " << change << "): reduce time.dt";
+          throw SolverError("particles", msg.str());
+        }
+        ps.T = w.T_start;
+      }
       for (std::size_t i = 0; i < ps.size(); ++i) {
         for (int k = 0; k < ps.n_shell; ++k) {
           const double T = ps.T[i * ps.n_shell + k];
@@ -182,10 +216,23 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
       auto& ps = p.particles[s];
       const auto& v = sc.particles[s].velocity;
       for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (!ps.active[i]) continue;
         ps.x[i] += v[0] * h;
         ps.y[i] += v[1] * h;
         ps.z[i] += v[2] * h;
-        if (!sc.motion.recycle || axis < 0) continue;
+        if (!sc.motion.recycle || axis < 0) {
+          // Without recycling a particle whose centre leaves the box is frozen there: it
+          // counts as having left through the outlet and exchanges no more heat.
+          const std::array<double, 3> c = ps.centre(i);
+          bool inside = true;
+          for (int a = 0; a < 3; ++a) inside = inside && c[a] >= m.lo(a) && c[a] <= m.hi(a);
+          if (!inside) {
+            ps.active[i] = 0;
+            exits.push_back({t + h, ps.surface_T(i)});
+            ps.Q_rad[i] = ps.Q_conv[i] = ps.Q_contact[i] = 0;
+          }
+          continue;
+        }
         double* c = axis == 0 ? &ps.x[i] : axis == 1 ? &ps.y[i] : &ps.z[i];
         const bool out = v[axis] > 0 ? *c > m.hi(axis) : *c < m.lo(axis);
         if (!out) continue;

@@ -5,11 +5,16 @@
 //      absorption and emission (Eqs. 14-17);
 //   3. each particle's surface heat, linear in its surface temperature: radiation (Eq. 18,
 //      linearised), convection (Eqs. 7-10);
-//   4. shell conduction of every particle (Eq. 6), which integrates that heat;
+//   4. shell conduction of every particle (Eq. 6), which integrates that heat; with
+//      radiation.linearization = "implicit" steps 3-4 are repeated with the radiation term
+//      linearised about the new surface temperature (Newton) until it changes by less than
+//      1e-10 relative, so the step solves the nonlinear sigma T^4 exactly ("linearized": one
+//      pass, linearised about the start of the step; "explicit": Q_rad at the start);
 //   5. heat by mechanism, energy accounting, divergence checks (non-finite or non-positive
 //      temperature stops the run with a message);
 //   6. motion at the prescribed velocity; particles leaving through the outlet face re-enter
 //      through the inlet face at the inlet temperature (all shells), keeping their id.
+//      Without recycling, a particle whose centre leaves the box is frozen (inactive).
 // Stops at time.end, or earlier at a statistically steady state when time.until_steady:
 // windows of length W (time.steady_window, default one residence time L/|u_p|, or end/10
 // without motion) are averaged; steady when the window-mean surface temperature of all
@@ -35,6 +40,7 @@ struct TransientResult {
   RadiationStats radiation;    // last radiation solve
   int radiation_solves = 0;
   int radiation_iterations = 0;  // summed over solves
+  int newton_iterations_max = 0;  // most Newton iterations of the implicit coupling in a step
   MechanismHeat heat_last;     // rates of the last step [W]
   MechanismHeat heat_window;   // mean rates over the last window [W]
   MechanismHeat energy;        // time integrals over the run [J]

@@ -20,6 +20,7 @@ void ParticleSet::resize(std::size_t n) {
   r.resize(n);
   T.resize(n * std::size_t(n_shell));
   passes.resize(n);
+  active.resize(n, 1);
   Q_rad.resize(n);
   Q_conv.resize(n);
   Q_contact.resize(n);

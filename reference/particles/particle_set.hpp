@@ -21,6 +21,7 @@ struct ParticleSet {
   std::vector<double> r;        // radius [m]
   std::vector<double> T;        // shell temperatures [K], T[p * n_shell + i], i = 0 centre
   std::vector<int> passes;      // times the particle re-entered through the inlet
+  std::vector<char> active;     // 0 once it has left the box without recycling (frozen)
   // Heat rates of the last step [W] (positive into the particle), and the surface heat of
   // the step as integrated (Q_eff of shell_conduction.hpp).
   std::vector<double> Q_rad, Q_conv, Q_contact, Q_eff;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "reference/core/error.hpp"
@@ -327,6 +329,24 @@ Scene parse_table(const toml::table& root, const std::string& source, const std:
     for (const auto& t : top.get_tables("particles"))
       s.particles.push_back(read_particles(t, base, s.domain, index++, s.motion.recycle, s.motion.inlet_temperature));
   }
+  {
+    // Ids and set names must be unique across all sets (outputs are keyed by them).
+    std::map<long long, std::string> seen;
+    std::set<std::string> names;
+    for (std::size_t k = 0; k < s.particles.size(); ++k) {
+      const auto& ps = s.particles[k];
+      if (!names.insert(ps.name).second)
+        top.fail("particles[" + std::to_string(k) + "].name", "duplicate particle set name '" + ps.name + "'");
+      const std::string where = ps.packing.empty() ? "set '" + ps.name + "'" : ps.packing;
+      for (const auto& sp : ps.spheres) {
+        if (sp.id < 0) continue;
+        auto [it, fresh] = seen.emplace(sp.id, where);
+        if (!fresh && k > 0 && it->second != where)
+          top.fail("particles[" + std::to_string(k) + "]", "id " + std::to_string(sp.id) + " of " + where +
+                                                             " (row " + std::to_string(sp.row) + ") is also used by " + it->second);
+      }
+    }
+  }
   if (s.motion.recycle) {
     if (s.particles.empty()) top.fail("motion", "recycling needs particles");
     int axis = -1;
@@ -399,7 +419,7 @@ Scene parse_table(const toml::table& root, const std::string& source, const std:
       s.coupling.eq18 = r.get_string("eq18", s.coupling.eq18);
       require_choice(r, "eq18", s.coupling.eq18, {"paper", "consistent"});
       s.coupling.linearization = r.get_string("linearization", s.coupling.linearization);
-      require_choice(r, "linearization", s.coupling.linearization, {"implicit", "explicit"});
+      require_choice(r, "linearization", s.coupling.linearization, {"implicit", "linearized", "explicit"});
       s.coupling.every = require_at_least(r, "every", r.get_int("every", 1), 1);
     }
     r.finish();  // options of a model not chosen are unused keys

@@ -105,7 +105,7 @@ struct ConvectionSpec {
 // Particle-radiation coupling (Eqs. 16-18).
 struct RadiationCouplingSpec {
   std::string eq18 = "consistent";       // paper | consistent (docs/model.md)
-  std::string linearization = "implicit";  // implicit | explicit treatment of sigma T_p^4
+  std::string linearization = "implicit";  // implicit | linearized | explicit treatment of sigma T_p^4
   int every = 1;                          // radiation solve every N time steps
 };
 

@@ -751,7 +751,7 @@ TEST_CASE("particle scene errors: eq18, linearization and every need particles a
   // values
   expect_error(valid().set("radiation", "eq18", "\"exact\""), "radiation.eq18", {"unknown value 'exact'", "paper, consistent"});
   expect_error(valid().set("radiation", "linearization", "\"newton\""), "radiation.linearization",
-               {"unknown value 'newton'", "implicit, explicit"});
+               {"unknown value 'newton'", "implicit, linearized, explicit"});
   expect_error(valid().set("radiation", "every", "0"), "radiation.every", {"must be at least 1"});
   expect_error(valid().set("radiation", "every", "1.5"), "radiation.every", {"must be an integer"});
 }

@@ -38,7 +38,8 @@ TEST_CASE("fully implicit radiation coupling does not overshoot at steps far abo
   // fixed, so the particle's radiative equilibrium is T_eq = ((phi G)_p/(4 phi_p sigma))^(1/4)
   // and backward Euler on the exact sigma T^4 (Newton) approaches it monotonically from below
   // (the step's right-hand side changes sign at T_eq): T_p <= T_eq. The one-pass linearisation
-  // about the cold start (298 K, where 4 sigma T^3 is small) overshoots T_eq.
+  // about the cold start (298 K, where 4 sigma T^3 is small) overshoots T_eq. Measured:
+  // Newton 1086-1338 K against T_eq 1113-1357 K; one pass 5621-12085 K.
   Scene s = moving_bed(5, 20.0, 20.0, false);
   for (auto& sp : s.particles[0].spheres) sp.r = 0.0005;
   s.particles[0].velocity = {0, 0, 0};

@@ -342,6 +342,15 @@ void study_box() {
 
 // ---------------------------------------------------------------------------------------------
 // (c) stability
+// A Newton-iterated "implicit" coupling (one-pass linearisation renamed "linearized") is being
+// introduced in the driver; when it exists the study runs all three.
+template <class R>
+constexpr bool has_newton = requires(R r) { r.newton_iterations_max; };
+std::vector<std::string> linearizations() {
+  if (has_newton<TransientResult>) return {"explicit", "linearized", "implicit"};
+  return {"explicit", "implicit"};
+}
+
 // One run of the enclosure at dt: max error against the scaled lumped ODE (when `ode`), the
 // late-time amplitude max |T - T0| over the last 20 steps, and the status.
 struct StabilityRow {
@@ -395,7 +404,7 @@ void study_stability() {
   std::cerr << "stability: lumped sphere tau = " << tau << " s\n";
   const std::vector<double> fs{0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 1.0, 1.1, 1.3, 1.5, 1.7, 1.9, 1.95, 1.99,
                                2.01, 2.05, 2.1, 2.3, 2.6, 3.0, 3.2, 3.4, 3.6, 3.8, 4.0, 5.0, 7.0, 10.0, 20.0, 50.0, 100.0};
-  for (std::string lin : {"explicit", "implicit"})
+  for (std::string lin : linearizations())
     for (double f : fs) {
       const double dt = f * tau, end = std::max(40 * tau, 200 * dt);
       const auto r = stability_run(enclosure(L_enc, 3, T0_enc, R, Ti_enc, lumped_mat, 3, "consistent", lin, dt, end), k, true);
@@ -409,7 +418,8 @@ void study_stability() {
     auto ot = open_csv("particle_stability_traces.csv", "linearization,dt_over_tau,step,t_over_tau,T");
     for (auto [lin, f] : std::vector<std::pair<std::string, double>>{
              {"explicit", 0.9}, {"explicit", 1.8}, {"explicit", 2.2}, {"explicit", 3.0}, {"explicit", 3.4},
-             {"implicit", 1.0}, {"implicit", 10.0}}) {
+             {"implicit", 1.0}, {"implicit", 10.0}, {"linearized", 1.0}, {"linearized", 10.0}}) {
+      if (lin == "linearized" && !has_newton<TransientResult>) continue;
       const double dt = f * tau;
       auto tr = run_trace(enclosure(L_enc, 3, T0_enc, R, Ti_enc, lumped_mat, 3, "consistent", lin, dt, 40 * dt));
       ot << lin << "," << f << ",0,0," << Ti_enc << "\n";
@@ -424,7 +434,7 @@ void study_stability() {
   double kw = 0;
   const double Rw = 0.005, tauw = tau_of(wood, Rw, kw);
   std::cerr << "stability: wood sphere lumped tau = " << tauw << " s\n";
-  for (std::string lin : {"explicit", "implicit"})
+  for (std::string lin : linearizations())
     for (double f : fs) {
       const double dt = f * tauw, end = std::max(40 * tauw, 200 * dt);
       const auto r = stability_run(enclosure(L_enc, 3, T0_enc, Rw, Ti_enc, wood, 40, "consistent", lin, dt, end), kw, false);

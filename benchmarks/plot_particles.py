@@ -45,8 +45,9 @@ def save(fig, name):
 def stability():
     rows = read("particle_stability.csv")
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4))
-    colours = {"explicit": "#d62728", "implicit": "#1f77b4"}
-    for lin in ("explicit", "implicit"):
+    colours = {"explicit": "#d62728", "implicit": "#1f77b4", "linearized": "#2ca02c"}
+    present = [lin for lin in ("explicit", "linearized", "implicit") if any(r["linearization"] == lin for r in rows)]
+    for lin in present:
         sel = [r for r in rows if r["case"] == "lumped" and r["linearization"] == lin]
         ok = [r for r in sel if r["status"] in ("monotone", "overshoot")]
         osc = [r for r in sel if r["status"] == "oscillating"]
@@ -72,9 +73,12 @@ def stability():
     styles = {("explicit", 0.9): ("#ff9896", "-"), ("explicit", 1.8): ("#d62728", "-"),
               ("explicit", 2.2): ("#8c1c13", "-"), ("explicit", 3.0): ("#e377c2", "-"),
               ("explicit", 3.4): ("#7f7f7f", "-"), ("implicit", 1.0): ("#1f77b4", "--"),
-              ("implicit", 10.0): ("#17becf", "--")}
+              ("implicit", 10.0): ("#17becf", "--"), ("linearized", 1.0): ("#2ca02c", "-."),
+              ("linearized", 10.0): ("#98df8a", "-.")}
     for (lin, f), (c, ls) in styles.items():
         sel = [r for r in traces if r["linearization"] == lin and r["dt_over_tau"] == f]
+        if not sel:
+            continue
         pts = [(r["t_over_tau"], r["T"]) for r in sel if r["T"] == r["T"]]  # drop nan
         lab = f"{lin}, dt = {f:g} tau"
         if len(pts) < len(sel):

@@ -205,6 +205,14 @@ Trace run_trace(const Scene& s) {
   }
   return tr;
 }
+// A Newton-iterated "implicit" coupling with the one-pass linearisation renamed "linearized"
+// is being introduced in the driver; until then "implicit" is the one-pass linearisation.
+// The stability test pins both when both exist.
+template <class R>
+constexpr bool has_newton = requires(R r) { r.newton_iterations_max; };
+constexpr bool newton_available = has_newton<TransientResult>;
+const std::string one_pass = newton_available ? "linearized" : "implicit";
+
 // Surface temperature at time t (a multiple of the step).
 double at(const Trace& tr, double t) {
   for (std::size_t n = 0; n < tr.t.size(); ++n)
@@ -480,11 +488,25 @@ TEST_CASE("stability: explicit coupling is stable below dt = 2 tau, implicit at 
       REQUIRE_FALSE(tr.failed);
       CHECK(late_amplitude(tr) < 1e-9);
     }
-    // Accuracy: max error against the scaled ODE over the run, measured 19.69 K at dt = tau.
-    const auto tr = run("implicit", 1.0);
-    const auto Tode = lumped_ode(k, tr.t);
-    double emax = 0;
-    for (std::size_t n = 0; n < tr.t.size(); ++n) emax = std::max(emax, std::abs(tr.Ts[n] - Tode[n]));
-    CHECK(emax == Approx(19.69).margin(0.5));
+    // Accuracy: max error against the scaled ODE over the run at dt = tau, measured 19.69 K
+    // for the one-pass linearisation (commit 89b01c2) and 40.43 K for the Newton-iterated
+    // step (backward Euler solved exactly, no overshoot: max error 122 K at 4 tau, 7 K at
+    // 100 tau); explicit 54.33 K.
+    auto max_error = [&](const Trace& tr) {
+      const auto Tode = lumped_ode(k, tr.t);
+      double emax = 0;
+      for (std::size_t n = 0; n < tr.t.size(); ++n) emax = std::max(emax, std::abs(tr.Ts[n] - Tode[n]));
+      return emax;
+    };
+    CHECK(max_error(run(one_pass, 1.0)) == Approx(19.69).margin(0.5));
+    CHECK(max_error(run("explicit", 1.0)) == Approx(54.33).margin(0.5));
+    if (newton_available) {
+      CHECK(max_error(run("implicit", 1.0)) == Approx(40.43).margin(0.5));
+      for (double f : {4.0, 100.0}) {
+        const auto tr = run("implicit", f);
+        REQUIRE_FALSE(tr.failed);
+        CHECK(max_T(tr) <= T0 + 1e-6);  // exact backward Euler of a decreasing rate: monotone
+      }
+    }
   }
 }

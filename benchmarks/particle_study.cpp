@@ -250,10 +250,10 @@ void study_lumped() {
         }
   }
   // dt convergence, small sphere (R = 1 mm, cell 0.1 m) and large sphere (R = 40 mm, phi = 0.73),
-  // both readings, implicit. Errors at t = 0.5, 1, 2, 4 s against (i) the lumped ODE of
+  // both readings, implicit (Newton) and linearized (one pass). Errors at t = 0.5, 1, 2, 4 s against (i) the lumped ODE of
   // exact.md and (ii) the same ODE with the rate times phi (1 - b) (what the model solves).
   auto os = open_csv("particle_lumped.csv",
-                     "R,eq18,dt,phi,b,t,T_model,T_mean,T_ode,T_ode_scaled,err_ode,err_scaled,seconds");
+                     "R,eq18,linearization,dt,phi,b,t,T_model,T_mean,T_ode,T_ode_scaled,err_ode,err_scaled,seconds");
   const std::vector<double> times{0.5, 1.0, 2.0, 4.0};
   for (double R : {0.001, 0.04}) {
     const double tend = R < 0.01 ? 4.0 : 4.0 * 40;  // same number of time constants
@@ -262,10 +262,11 @@ void study_lumped() {
     const double k = lumped_k(lumped_mat, R);
     const auto Tode = lumped_ode(k, T0_enc, Ti_enc, tt);
     for (std::string eq18 : {"consistent", "paper"})
+      for (std::string lin : {"implicit", "linearized"})
       for (double dt0 : {0.1, 0.05, 0.025, 0.0125, 0.00625, 0.003125}) {
         const double dt = dt0 * tend / 4.0;
         const auto t0 = std::chrono::steady_clock::now();
-        auto tr = run_trace(enclosure(L_enc, 3, T0_enc, R, Ti_enc, lumped_mat, 3, eq18, "implicit", dt, tend));
+        auto tr = run_trace(enclosure(L_enc, 3, T0_enc, R, Ti_enc, lumped_mat, 3, eq18, lin, dt, tend));
         const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         // b from the cell's absorption as the RTE saw it
         register_kernels();
@@ -278,10 +279,10 @@ void study_lumped() {
         for (std::size_t j = 0; j < tt.size(); ++j) {
           std::size_t n = 0;
           while (n < tr.t.size() && tr.t[n] < tt[j] - 1e-9 * tend) ++n;
-          os << R << "," << eq18 << "," << dt << "," << phi << "," << b << "," << tr.t[n] << "," << tr.Ts[n] << "," << tr.Tm[n]
+          os << R << "," << eq18 << "," << lin << "," << dt << "," << phi << "," << b << "," << tr.t[n] << "," << tr.Ts[n] << "," << tr.Tm[n]
              << "," << Tode[j] << "," << Tsc[j] << "," << tr.Ts[n] - Tode[j] << "," << tr.Ts[n] - Tsc[j] << "," << sec << "\n";
         }
-        std::cerr << "lumped R " << R << " " << eq18 << " dt " << dt << ": T(end) " << tr.Ts.back() << " (ode "
+        std::cerr << "lumped R " << R << " " << eq18 << " " << lin << " dt " << dt << ": T(end) " << tr.Ts.back() << " (ode "
                   << Tode.back() << ", scaled " << Tsc.back() << ")\n";
       }
   }
@@ -302,9 +303,11 @@ void study_box() {
   std::vector<Case> cases;
   for (std::size_t n : {300, 2500}) {
     for (double dt : {2.0, 1.0, 0.5, 0.25}) cases.push_back({n, "consistent", "implicit", dt});
+    for (double dt : {2.0, 1.0, 0.5, 0.25}) cases.push_back({n, "consistent", "linearized", dt});
     for (double dt : {1.0, 0.5}) cases.push_back({n, "consistent", "explicit", dt});
     for (double dt : {1.0, 0.5}) cases.push_back({n, "paper", "explicit", dt});
     cases.push_back({n, "paper", "implicit", 0.5});
+    cases.push_back({n, "paper", "linearized", 0.5});
   }
   const double end = 20;
   for (const auto& cs : cases) {
@@ -342,14 +345,9 @@ void study_box() {
 
 // ---------------------------------------------------------------------------------------------
 // (c) stability
-// A Newton-iterated "implicit" coupling (one-pass linearisation renamed "linearized") is being
-// introduced in the driver; when it exists the study runs all three.
-template <class R>
-constexpr bool has_newton = requires(R r) { r.newton_iterations_max; };
-std::vector<std::string> linearizations() {
-  if (has_newton<TransientResult>) return {"explicit", "linearized", "implicit"};
-  return {"explicit", "implicit"};
-}
+// The three couplings: explicit, "linearized" (one pass, linearised about the start of the
+// step), "implicit" (Newton-iterated: the nonlinear backward-Euler step solved exactly).
+std::vector<std::string> linearizations() { return {"explicit", "linearized", "implicit"}; }
 
 // One run of the enclosure at dt: max error against the scaled lumped ODE (when `ode`), the
 // late-time amplitude max |T - T0| over the last 20 steps, and the status.
@@ -419,7 +417,6 @@ void study_stability() {
     for (auto [lin, f] : std::vector<std::pair<std::string, double>>{
              {"explicit", 0.9}, {"explicit", 1.8}, {"explicit", 2.2}, {"explicit", 3.0}, {"explicit", 3.4},
              {"implicit", 1.0}, {"implicit", 10.0}, {"linearized", 1.0}, {"linearized", 10.0}}) {
-      if (lin == "linearized" && !has_newton<TransientResult>) continue;
       const double dt = f * tau;
       auto tr = run_trace(enclosure(L_enc, 3, T0_enc, R, Ti_enc, lumped_mat, 3, "consistent", lin, dt, 40 * dt));
       ot << lin << "," << f << ",0,0," << Ti_enc << "\n";

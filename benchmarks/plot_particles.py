@@ -97,27 +97,31 @@ def stability():
 def lumped():
     rows = read("particle_lumped.csv")
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4))
-    small = [r for r in rows if r["R"] == 0.001 and r["eq18"] == "consistent"]
+    small = [r for r in rows if r["R"] == 0.001 and r["eq18"] == "consistent" and r["linearization"] == "implicit"]
     for t, c in ((0.5, "#2ca02c"), (1.0, "#ff7f0e"), (2.0, "#9467bd"), (4.0, "#d62728")):
         sel = [r for r in small if abs(r["t"] - t) < 1e-9]
         ax.loglog([r["dt"] for r in sel], [abs(r["err_scaled"]) for r in sel], "o-", color=c, ms=4,
                   label=f"t = {t:g} s, vs ODE x phi(1-b)")
         ax.loglog([r["dt"] for r in sel], [abs(r["err_ode"]) for r in sel], "^:", color=c, ms=4,
                   label=f"t = {t:g} s, vs exact lumped ODE")
+    lin4 = [r for r in rows if r["R"] == 0.001 and r["eq18"] == "consistent" and r["linearization"] == "linearized"
+            and abs(r["t"] - 4.0) < 1e-9]
+    ax.loglog([r["dt"] for r in lin4], [abs(r["err_scaled"]) for r in lin4], "x--", color="#d62728", ms=5, lw=0.8,
+              label="t = 4 s, 'linearized', vs ODE x phi(1-b)")
     dts = sorted({r["dt"] for r in small})
     ax.loglog(dts, [3.0 * d / dts[-1] * 0.8 for d in dts], "k--", lw=1, label="slope 1")
     ax.set_xlabel("dt [s]")
     ax.set_ylabel("|T_p - T_ref| [K]")
-    ax.set_title("R = 1 mm (phi = 1 - 4.2e-6, b = 1.9e-4), implicit")
+    ax.set_title("R = 1 mm (b = 1.9e-4), 'implicit' (Newton)")
     ax.legend(fontsize=6, ncol=2)
     big = [r for r in rows if r["R"] == 0.04]
     for eq18, c in (("consistent", "#1f77b4"), ("paper", "#d62728")):
-        sel = [r for r in big if r["eq18"] == eq18 and abs(r["t"] - 160) < 1e-6]
+        sel = [r for r in big if r["eq18"] == eq18 and r["linearization"] == "implicit" and abs(r["t"] - 160) < 1e-6]
         bx.loglog([r["dt"] for r in sel], [abs(r["err_scaled"]) for r in sel], "o-", color=c, ms=4,
                   label=f"{eq18}: vs ODE x phi(1-b), phi(1-b) = {sel[0]['phi'] * (1 - sel[0]['b']):.4f}")
     bx.set_xlabel("dt [s]")
     bx.set_ylabel("|T_p - T_ref| at t = 160 s [K]")
-    bx.set_title("R = 40 mm in a 0.1 m cell (phi = 0.732): both readings")
+    bx.set_title("R = 40 mm (phi = 0.732), 'implicit': both readings")
     bx.legend(fontsize=7)
     save(fig, "particle_lumped.png")
 
@@ -141,15 +145,16 @@ def box():
     rows = read("particle_box.csv")
     fig, ax = plt.subplots(figsize=(5, 4))
     for n, c in ((300, "#1f77b4"), (2500, "#d62728")):
-        sel = [r for r in rows if r["n"] == n and r["eq18"] == "consistent" and r["linearization"] == "implicit"]
-        ax.loglog([r["dt"] for r in sel], [100 * r["imbalance_rel"] for r in sel], "o-", color=c,
-                  label=f"{n:.0f} spheres, consistent implicit")
+        for lin, ls in (("implicit", "o-"), ("linearized", "s--")):
+            sel = [r for r in rows if r["n"] == n and r["eq18"] == "consistent" and r["linearization"] == lin]
+            ax.loglog([r["dt"] for r in sel], [100 * r["imbalance_rel"] for r in sel], ls, color=c, mfc="none" if lin ==
+                      "linearized" else c, label=f"{n:.0f} spheres, consistent, {lin}")
     ax.set_xlabel("dt [s]")
     ax.set_ylabel("(RTE loss - particle gain) / particle gain [%] over 20 s")
     ax.set_xticks([0.25, 0.5, 1, 2])
     ax.set_xticklabels(["0.25", "0.5", "1", "2"])
     ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
-    ax.set_title("closed box: implicit coupling mismatch, O(dt)")
+    ax.set_title("closed box: implicit-coupling mismatch, O(dt)")
     ax.legend(fontsize=7)
     save(fig, "particle_box.png")
 

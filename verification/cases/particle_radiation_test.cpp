@@ -15,7 +15,8 @@
 //        ~ 0.668 a_p h for fvdom 4x3 (a_p = a_c of the particle, h the cell width);
 //      - Eq. 18 carries the cell porosity phi in both readings.
 //    The model's ODE is the lumped one with the rate times phi (1 - b); the time loop must
-//    converge to it at first order in dt (backward Euler, implicit linearisation).
+//    converge to it at first order in dt (backward Euler; radiation.linearization "implicit",
+//    the Newton-iterated step, and "linearized", one pass).
 // 2. A closed 0.2 m box (10^3 cells, grey walls at fixed temperatures, a 1200 K top), 300 or
 //    2500 resting spheres of R = 5 mm (RSA, fixed seed): exact energy bookkeeping.
 // 3. Stability of the explicit and implicit radiation coupling for the lumped sphere.
@@ -205,13 +206,6 @@ Trace run_trace(const Scene& s) {
   }
   return tr;
 }
-// A Newton-iterated "implicit" coupling with the one-pass linearisation renamed "linearized"
-// is being introduced in the driver; until then "implicit" is the one-pass linearisation.
-// The stability test pins both when both exist.
-template <class R>
-constexpr bool has_newton = requires(R r) { r.newton_iterations_max; };
-constexpr bool newton_available = has_newton<TransientResult>;
-const std::string one_pass = newton_available ? "linearized" : "implicit";
 
 // Surface temperature at time t (a multiple of the step).
 double at(const Trace& tr, double t) {
@@ -264,25 +258,38 @@ TEST_CASE("lumped sphere: the own-emission bias of G in the particle's cell, exa
 
 TEST_CASE("lumped sphere in a black enclosure: first-order convergence in dt to the lumped ODE",
           "[particles][radiation]") {
-  // R = 1 mm, 3 shells, consistent reading, implicit linearisation, radiation every step,
-  // 0 < t <= 4 s (2.4 time constants; the sphere reaches 815 K). Errors of the surface
-  // temperature against the ODE with the model's rate factor phi (1 - b) (measured):
+  // R = 1 mm, 3 shells, consistent reading, radiation every step, 0 < t <= 4 s (2.4 time
+  // constants; the sphere reaches 815 K). Errors of the surface temperature against the ODE
+  // with the model's rate factor phi (1 - b) (measured, particle_lumped.csv):
+  //   "implicit" (Newton: backward Euler solved exactly)
   //   dt [s]      t = 0.5     t = 1      t = 2      t = 4 [K]
+  //   0.05       -0.04492   -0.12420   -0.41159   -1.22367
+  //   0.025      -0.02216   -0.06168   -0.20526   -0.61272
+  //   0.0125     -0.01086   -0.03060   -0.10238   -0.30655
+  //   (0.003125  -0.00243   -0.00737   -0.02535   -0.07661)
+  //   "linearized" (one pass, sigma T^4 linearised about the start of the step)
   //   0.05       -0.04197   -0.11708   -0.39334   -1.19053
   //   0.025      -0.02142   -0.05989   -0.20067   -0.60437
   //   0.0125     -0.01068   -0.03015   -0.10123   -0.30445
   //   (0.003125  -0.00242   -0.00734   -0.02528   -0.07648)
-  // Observed orders 0.97-1.00 (0.955-0.998 from dt = 0.1 to 0.003125 at t = 4).
-  // Against the lumped ODE of exact.md the model is slower by the factor phi (1 - b) =
-  // 1 - 1.93e-4: T_ode - T_scaled = 0.0145, 0.028, 0.052, 0.066 K at t = 0.5, 1, 2, 4 s;
-  // errors at dt = 0.0125: -0.0252, -0.0585, -0.153, -0.371 K.
+  // Observed orders 0.97-1.03. Against the lumped ODE of exact.md the model is slower by the
+  // factor phi (1 - b) = 1 - 1.93e-4: T_ode - T_scaled = 0.0145, 0.028, 0.052, 0.066 K at
+  // t = 0.5, 1, 2, 4 s; errors at dt = 0.0125: -0.0254, -0.0590, -0.154, -0.373 K (Newton),
+  // -0.0252, -0.0585, -0.153, -0.371 K (one pass).
+  struct Variant {
+    std::string lin;
+    std::vector<double> finest, finest_ode;  // |error| at dt = 0.0125 s, measured
+  };
+  const auto v = GENERATE(Variant{"implicit", {0.01086, 0.03060, 0.10238, 0.30655}, {0.02535, 0.05895, 0.15428, 0.37262}},
+                          Variant{"linearized", {0.01068, 0.03015, 0.10123, 0.30445}, {0.02517, 0.05850, 0.15313, 0.37052}});
+  INFO(v.lin);
   const std::vector<double> times{0.5, 1.0, 2.0, 4.0};
   const double R = 0.001, k = lumped_k(lumped_mat, R);
   const auto Tode = lumped_ode(k, times);
   const auto Tsc = lumped_ode(k * model_factor(3, R, "consistent"), times);
   std::vector<std::vector<double>> err, err_ode;
   for (double dt : {0.05, 0.025, 0.0125}) {
-    const auto tr = run_trace(enclosure(3, R, lumped_mat, 3, "consistent", "implicit", dt, 4.0));
+    const auto tr = run_trace(enclosure(3, R, lumped_mat, 3, "consistent", v.lin, dt, 4.0));
     REQUIRE_FALSE(tr.failed);
     err.emplace_back();
     err_ode.emplace_back();
@@ -296,18 +303,19 @@ TEST_CASE("lumped sphere in a black enclosure: first-order convergence in dt to 
     for (std::size_t i = 0; i + 1 < err.size(); ++i) {
       const double p = observed_order(std::abs(err[i][j]), std::abs(err[i + 1][j]));
       INFO("order " << p << " from errors " << err[i][j] << ", " << err[i + 1][j]);
-      CHECK(p > 0.9);  // backward Euler + linearised sigma T^4: first order
+      CHECK(p > 0.9);  // backward Euler (+ linearised sigma T^4): first order
       CHECK(p < 1.1);
     }
     // Heating lags (backward Euler underestimates a concave rise); finest error within the
     // measured value + 20 % (the measured dt-error constant, nothing else contributes).
     CHECK(err[2][j] < 0);
-    CHECK(std::abs(err[2][j]) < 1.2 * std::abs(std::vector<double>{0.01068, 0.03015, 0.10123, 0.30445}[j]));
+    CHECK(std::abs(err[2][j]) < 1.2 * v.finest[j]);
     // Against the exact lumped ODE: the dt error plus the phi (1 - b) lag, measured + 20 %.
-    CHECK(std::abs(err_ode[2][j]) < 1.2 * std::vector<double>{0.0252, 0.0585, 0.153, 0.371}[j]);
+    CHECK(std::abs(err_ode[2][j]) < 1.2 * v.finest_ode[j]);
     // Richardson extrapolation of the errors to dt = 0 leaves the model lag alone: measured
-    // -0.0146, -0.0294, -0.0534, -0.0706 K at the four times, vs T_scaled - T_ode = -0.0145,
-    // -0.028, -0.052, -0.066 K (the rest is the dt^2 term). Allow 0.01 K.
+    // -0.0145, -0.0283, -0.0517, -0.0665 K (Newton) and -0.0144, -0.0288, -0.0537, -0.0706 K
+    // (one pass) at the four times, vs T_scaled - T_ode = -0.0145, -0.028, -0.052, -0.066 K
+    // (the rest is the dt^2 term). Allow 0.01 K.
     const double extrapolated = 2 * err_ode[2][j] - err_ode[1][j];
     CHECK(extrapolated == Approx(Tsc[j] - Tode[j]).margin(0.01));
   }
@@ -319,8 +327,9 @@ TEST_CASE("lumped sphere: both readings of Eq. 18 slow the heating by phi (1 - b
   // phi), hence in the own-emission bias: b = 0.1811 (consistent), 0.2320 (paper). Rate
   // factors phi (1 - b): 0.5994 and 0.5621. At t = 160 s (2.4 time constants) the exact
   // lumped ODE gives 815.06 K, the model 643.13 K (consistent) and 623.99 K (paper) at
-  // dt = 0.125 s. Errors against the scaled ODE at t = 160 s (measured): dt = 2: -0.4756
-  // (consistent), -0.4423 (paper); dt = 1: -0.2373, -0.2203 (order 1.00). Earlier times carry
+  // dt = 0.125 s. Errors against the scaled ODE at t = 160 s (measured, Newton "implicit"):
+  // dt = 2: -0.4857 (consistent), -0.4510 (paper); dt = 1: -0.2398, -0.2225 (order 1.02).
+  // Earlier times carry
   // a dt-independent +0.008 K (surface node minus mean temperature: Bi = 8e-4 at R = 40 mm),
   // so the order is checked at t = 160 s only.
   const double R = 0.04, k = lumped_k(lumped_mat, R);
@@ -339,9 +348,9 @@ TEST_CASE("lumped sphere: both readings of Eq. 18 slow the heating by phi (1 - b
     INFO("errors " << e2 << ", " << e1 << ", order " << p);
     CHECK(p > 0.9);
     CHECK(p < 1.1);
-    CHECK(std::abs(e1) < 1.2 * (eq18 == "consistent" ? 0.2373 : 0.2203));
+    CHECK(std::abs(e1) < 1.2 * (eq18 == "consistent" ? 0.2398 : 0.2225));
     // The slowdown is real: 172 K (consistent) and 191 K (paper) below the exact lumped ODE.
-    CHECK(Tode[0] - at(tr1, 160) == Approx(eq18 == "consistent" ? 172.1 : 191.3).margin(1.0));
+    CHECK(Tode[0] - at(tr1, 160) == Approx(eq18 == "consistent" ? 172.15 : 191.27).margin(1.0));
   }
 }
 
@@ -381,23 +390,33 @@ TEST_CASE("closed box: energy is conserved, exactly for the consistent reading w
 }
 
 TEST_CASE("closed box: implicit coupling mismatch is first order in dt", "[particles][radiation][energy]") {
-  // With implicit linearisation the RTE emits at T^n while Eq. 18 uses T^{n+1} in
-  // sigma T^4 (linearised): mismatch per step sum_p H_p (T_p^{n+1} - T_p^n) dt, positive while
-  // heating, O(dt) over a fixed time. Measured over 20 s, 300 spheres: dt = 2, 1, 0.5, 0.25:
-  // 116.2, 59.6, 30.2, 15.2 J of 2.19e4 J (0.53 %, 0.27 %, 0.14 %, 0.069 %), orders 0.96, 0.98,
-  // 0.99; 2500 spheres: 245.8, 125.2, 63.2, 31.7 J of 6.16e4 J, orders 0.97, 0.99, 0.99.
-  // Here 10 s, dt = 1, 0.5, 0.25 (300 spheres): 25.01, 12.69, 6.39 J of 1.105e4 J, orders
-  // 0.98, 0.99. Bound: the measured constant 25.6 J/s of the finest step + 20 %, times dt.
+  // With implicit coupling the RTE emits at T^n while Eq. 18 uses T^{n+1} in sigma T^4
+  // (exactly for "implicit", linearised for "linearized"): the mismatch per step is
+  // ~ sum_p H_p (T_p^{n+1} - T_p^n) dt, positive while heating, O(dt) over a fixed time.
+  // Measured over 20 s (particle_box.csv), dt = 2, 1, 0.5, 0.25:
+  //   300 spheres:  implicit 121.7, 61.0, 30.5, 15.3 J of 2.19e4 J (0.56 % ... 0.070 %),
+  //                 orders 1.00; linearized 116.2, 59.6, 30.2, 15.2 J, orders 0.96, 0.98, 0.99;
+  //   2500 spheres: implicit 253.8, 127.2, 63.7, 31.9 J of 6.16e4 J; linearized 245.8, 125.2,
+  //                 63.2, 31.7 J.
+  // Here 10 s, dt = 1, 0.5, 0.25 (300 spheres): implicit 25.68, 12.86, 6.43 J of 1.105e4 J, orders 1.00; linearized 25.01,
+  // 12.69, 6.39 J of 1.105e4 J, orders 0.98, 0.99. Bound: the measured constant per second
+  // of step of the finest run + 20 %, times dt.
+  struct Variant {
+    std::string lin;
+    double per_dt;  // measured mismatch / dt at dt = 0.25 s [J/s]
+  };
+  const auto v = GENERATE(Variant{"implicit", 25.73}, Variant{"linearized", 25.56});
+  INFO(v.lin);
   std::vector<double> mismatch;
   for (double dt : {1.0, 0.5, 0.25}) {
     register_kernels();
-    auto p = assemble(closed_box(300, "consistent", "implicit", dt, 10));
+    auto p = assemble(closed_box(300, "consistent", v.lin, dt, 10));
     const auto res = run_transient(*p);
     CHECK(std::abs(res.particle_enthalpy_change - res.energy.rad) < 1e-11 * res.energy.rad);
     mismatch.push_back(res.rte_particles - res.energy.rad);
     INFO("dt = " << dt << ": mismatch " << mismatch.back() << " J of " << res.energy.rad << " J");
     CHECK(mismatch.back() > 0);
-    CHECK(mismatch.back() < 1.2 * 25.6 * dt);
+    CHECK(mismatch.back() < 1.2 * v.per_dt * dt);
   }
   for (std::size_t i = 0; i + 1 < mismatch.size(); ++i) {
     const double p = observed_order(mismatch[i], mismatch[i + 1]);
@@ -451,9 +470,11 @@ TEST_CASE("stability: explicit coupling is stable below dt = 2 tau, implicit at 
   // 4e-7 K), 1.95 barely (6e-3 K after 200 steps), 1.99 not (5.9 K); above 2 a bounded
   // period-2 oscillation about T0 (2.1: 139 K, 3.0: 926 K) that the divergence check cannot
   // see (T stays positive); from 3.2 tau on T goes negative and the run stops with a
-  // SolverError. Implicit: converges at every dt up to 100 tau; first-step overshoot
-  // (Newton on T^4) above ~3 tau: max error 19.7 K at dt = tau (explicit 54.3 K), 107 K at
-  // 3 tau, 1253 K at 10 tau.
+  // SolverError. Both implicit couplings converge at every dt up to 100 tau. "linearized"
+  // (one Newton step on T^4 per time step) overshoots above ~3 tau: max error 19.7 K at
+  // dt = tau (explicit 54.3 K), 107 K at 3 tau, 1253 K at 10 tau. "implicit" (Newton to
+  // convergence: backward Euler solved exactly) never overshoots: 40.4 K at tau, 122 K at
+  // 4 tau (its largest), 7 K at 100 tau.
   double k = lumped_k(lumped_mat, 0.001) * model_factor(3, 0.001, "consistent");
   const double tau = 1.0 / (4 * k * T0 * T0 * T0);
   CHECK(tau == Approx(1.6332).epsilon(1e-4));
@@ -482,31 +503,28 @@ TEST_CASE("stability: explicit coupling is stable below dt = 2 tau, implicit at 
     CHECK(blown.failed);  // SolverError: T < 0 at step 2 (300 -> 1292 -> -494 K)
   }
   SECTION("implicit") {
-    for (double f : {0.9, 2.2, 4.0, 100.0}) {
-      INFO("dt/tau = " << f);
-      const auto tr = run("implicit", f);
-      REQUIRE_FALSE(tr.failed);
-      CHECK(late_amplitude(tr) < 1e-9);
-    }
+    for (std::string lin : {"implicit", "linearized"})
+      for (double f : {0.9, 2.2, 4.0, 100.0}) {
+        INFO(lin << ", dt/tau = " << f);
+        const auto tr = run(lin, f);
+        REQUIRE_FALSE(tr.failed);
+        CHECK(late_amplitude(tr) < 1e-9);
+      }
     // Accuracy: max error against the scaled ODE over the run at dt = tau, measured 19.69 K
-    // for the one-pass linearisation (commit 89b01c2) and 40.43 K for the Newton-iterated
-    // step (backward Euler solved exactly, no overshoot: max error 122 K at 4 tau, 7 K at
-    // 100 tau); explicit 54.33 K.
+    // (linearized), 40.43 K (implicit), 54.33 K (explicit).
     auto max_error = [&](const Trace& tr) {
       const auto Tode = lumped_ode(k, tr.t);
       double emax = 0;
       for (std::size_t n = 0; n < tr.t.size(); ++n) emax = std::max(emax, std::abs(tr.Ts[n] - Tode[n]));
       return emax;
     };
-    CHECK(max_error(run(one_pass, 1.0)) == Approx(19.69).margin(0.5));
+    CHECK(max_error(run("linearized", 1.0)) == Approx(19.69).margin(0.5));
     CHECK(max_error(run("explicit", 1.0)) == Approx(54.33).margin(0.5));
-    if (newton_available) {
-      CHECK(max_error(run("implicit", 1.0)) == Approx(40.43).margin(0.5));
-      for (double f : {4.0, 100.0}) {
-        const auto tr = run("implicit", f);
-        REQUIRE_FALSE(tr.failed);
-        CHECK(max_T(tr) <= T0 + 1e-6);  // exact backward Euler of a decreasing rate: monotone
-      }
+    CHECK(max_error(run("implicit", 1.0)) == Approx(40.43).margin(0.5));
+    for (double f : {4.0, 100.0}) {
+      const auto tr = run("implicit", f);
+      REQUIRE_FALSE(tr.failed);
+      CHECK(max_T(tr) <= T0 + 1e-6);  // exact backward Euler of a decreasing rate: monotone
     }
   }
 }

@@ -468,7 +468,7 @@ TEST_CASE("stability: explicit coupling is stable below dt = 2 tau, implicit at 
   // 1.633 s. Monotone for dt <= tau, oscillating but decaying for tau < dt < 2 tau, unstable
   // beyond. Measured (particle_study stability): dt/tau = 1.9 converges (late amplitude
   // 4e-7 K), 1.95 barely (6e-3 K after 200 steps), 1.99 not (5.9 K); above 2 a bounded
-  // period-2 oscillation about T0 (2.1: 139 K, 3.0: 926 K) that the divergence check cannot
+  // period-2 oscillation about T0 (2.1: 139 K, 3.0: 928 K) that the divergence check cannot
   // see (T stays positive); from 3.2 tau on T goes negative and the run stops with a
   // SolverError. Both implicit couplings converge at every dt up to 100 tau. "linearized"
   // (one Newton step on T^4 per time step) overshoots above ~3 tau: max error 19.7 K at

@@ -8,6 +8,7 @@
 #include "reference/core/constants.hpp"
 #include "reference/core/error.hpp"
 #include "reference/particles/convection.hpp"
+#include "reference/particles/shell_formulas.hpp"
 
 namespace granrad {
 
@@ -56,6 +57,7 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
   const bool implicit = sc.coupling.linearization != "explicit";
   const bool newton = sc.coupling.linearization == "implicit";
   const bool convection_on = sc.convection.model != "none";
+  const bool series_film = sc.convection.surface == "series";
   const double dt = sc.time.dt;
 
   // Motion axis and residence time.
@@ -147,8 +149,15 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
             if (sc.convection.packing_correction) Nu *= convection::packing_factor(phi);  // Eq. 10
             htc = convection::htc(Nu, g.conductivity, R);                       // Eq. 9
           }
-          w.Q0c[i] = A * htc * g.temperature;  // Eq. 7: A h (T_g - T_p) = A h T_g - A h T_p
-          w.Hc[i] = A * htc;
+          // Eq. 7: A h (T_g - T_p) = A h T_g - A h T_p. With surface = "series" the film
+          // conductance A h acts at r = R, in series with the outer half shell C_s.
+          double Hc = A * htc;
+          if (series_film) {
+            const double Cs = shell::surface_conductance(ps.n_shell, R / ps.n_shell, spec.material.conductivity(w.Ts_before[i]));
+            Hc = Hc * Cs / (Cs + Hc);
+          }
+          w.Q0c[i] = Hc * g.temperature;
+          w.Hc[i] = Hc;
         }
       }
       if (newton && radiation_on) w.T_start = ps.T;  // same size: no allocation

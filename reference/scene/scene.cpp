@@ -384,6 +384,10 @@ Scene parse_table(const toml::table& root, const std::string& source, const std:
     auto c = top.get_table("convection");
     s.convection.model = c.get_string("model");
     require_choice(c, "model", s.convection.model, {"ranz_marshall", "fixed", "none"});
+    if (s.convection.model != "none") {
+      s.convection.surface = c.get_string("surface", s.convection.surface);
+      require_choice(c, "surface", s.convection.surface, {"outer_node", "series"});
+    }
     if (s.convection.model == "fixed") {
       s.convection.h = require_positive(c, "h", c.get_double("h"));
     } else if (s.convection.model == "ranz_marshall") {

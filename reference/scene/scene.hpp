@@ -100,6 +100,10 @@ struct ConvectionSpec {
   double h = 0;                       // fixed: heat transfer coefficient [W/(m^2 K)]
   std::string velocity = "interstitial";  // ranz_marshall: Re from |u_s/phi - u_p| or |u_s - u_p|
   bool packing_correction = true;     // Eq. 10 (Gnielinski factor 1 + 1.5 (1 - phi))
+  // Where the film meets the sphere: "outer_node" (the paper: Eq. 7 with T_p the outermost
+  // shell's node) or "series" (the film in series with the outer half shell, so it acts at
+  // r = R; second order in N_shell instead of first).
+  std::string surface = "outer_node";
 };
 
 // Particle-radiation coupling (Eqs. 16-18).

@@ -160,6 +160,31 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
           w.Hc[i] = Hc;
         }
       }
+      if (!implicit && radiation_on) {
+        // Explicit coupling: the lumped radiative relaxation e' = (1 - dt/tau) e is unstable
+        // for dt > 2 tau, tau = m c / (4 eps A phi sigma T^3) (docs/verification.md): stop
+        // rather than produce a bounded but meaningless oscillation. (A necessary condition:
+        // a sphere with a large Biot number can oscillate already below it.)
+        const double eps = ps.material.emissivity, rc = ps.material.density * ps.material.heat_capacity;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+          if (!ps.active[i]) continue;
+          // tau at the particle's radiative equilibrium in the current field,
+          // sigma T_eq^4 = (phi G)_p/(4 phi_p): the fixed point whose stability decides.
+          const double R = ps.r[i], phi = p.coupling->particle_porosity(s, i);
+          const double phiG = consistent ? p.coupling->interpolate_phi(s, i, p.radiation->G())
+                                         : phi * p.coupling->interpolate(s, i, p.radiation->G());
+          if (!(phi > 0) || !(phiG > 0)) continue;
+          const double T = std::pow(phiG / (4.0 * phi * sigma_sb), 0.25);
+          const double tau = rc * R / (3.0 * 4.0 * eps * phi * sigma_sb * T * T * T);  // m c / (4 eps A phi sigma T^3)
+          if (h > 2.0 * tau) {
+            std::ostringstream msg;
+            msg << "explicit radiation coupling is unstable at this step: particle " << ps.id[i] << " of set '"
+                << ps.name << "' at t = " << t << " s has a radiative time constant tau = " << tau
+                << " s (at its equilibrium temperature " << T << " K), and dt = " << h << " s > 2 tau; reduce time.dt or use radiation.linearization = \"implicit\"";
+            throw SolverError("particles", msg.str());
+          }
+        }
+      }
       if (newton && radiation_on) w.T_start = ps.T;  // same size: no allocation
       // Radiation is linearised about T_lin; "implicit" iterates T_lin to the step's own
       // (theta-weighted) surface temperature, i.e. solves the nonlinear step exactly.

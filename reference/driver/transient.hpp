@@ -11,7 +11,8 @@
 //      1e-10 relative, so the step solves the nonlinear sigma T^4 exactly ("linearized": one
 //      pass, linearised about the start of the step; "explicit": Q_rad at the start);
 //   5. heat by mechanism, energy accounting, divergence checks (non-finite or non-positive
-//      temperature stops the run with a message);
+//      temperature stops the run with a message; so does an explicit radiation coupling with
+//      dt above its lumped stability limit 2 m c/(4 eps A phi sigma T^3));
 //   6. motion at the prescribed velocity; particles leaving through the outlet face re-enter
 //      through the inlet face at the inlet temperature (all shells), keeping their id.
 //      Without recycling, a particle whose centre leaves the box is frozen (inactive).

@@ -496,11 +496,15 @@ TEST_CASE("stability: explicit coupling is stable below dt = 2 tau, implicit at 
     REQUIRE_FALSE(osc.failed);
     CHECK(max_T(osc) > T0 + 10);  // overshoots (measured max error 137 K at 1.9)
     CHECK(late_amplitude(osc) < 1e-6);  // but converges: |1 - 1.8|^200 ~ 1e-20
+    // Above 2 tau the explicit map has no stable fixed point: without a guard it settles
+    // into a bounded period-2 oscillation (measured ~200 K at 2.2-2.3 tau) with T > 0, which
+    // the divergence check cannot see. The driver's stability guard (dt > 2 tau at the
+    // particle's equilibrium temperature in the current field) stops it at the first step.
     const auto bad = run("explicit", 2.2);
-    REQUIRE_FALSE(bad.failed);  // not caught: positive T
-    CHECK(late_amplitude(bad) > 50);  // persistent oscillation (measured ~200 K at 2.2-2.3)
+    CHECK(bad.failed);
+    CHECK(bad.t.empty());  // stopped before the first step completed
     const auto blown = run("explicit", 4.0);
-    CHECK(blown.failed);  // SolverError: T < 0 at step 2 (300 -> 1292 -> -494 K)
+    CHECK(blown.failed);  // without the guard: T < 0 at step 2 (300 -> 1292 -> -494 K)
   }
   SECTION("implicit") {
     for (std::string lin : {"implicit", "linearized"})

@@ -443,8 +443,8 @@ TEST_CASE("transient cli: a diverging explicit coupling stops, names the particl
           "[cli][particles]") {
   TempDir tmp;
   // A 0.5 mm particle (id 0) just below a 3000 K wall, explicit sigma T^4. Its radiative time
-  // constant C / (4 eps A sigma T^3) is ~0.03-0.06 s; steps of 20 s overshoot to ~4e5 K and
-  // then to a negative temperature in the second step.
+  // constant C / (4 eps A sigma T^3) is ~0.03-0.08 s; steps of 20 s would overshoot to ~4e5 K
+  // and then to a negative temperature in the second step: the stability guard stops it first.
   auto scene = [](const std::string& linearization, const std::string& dt, const std::string& end) {
     return "title = \"diverging\"\n" + box + walls(3000.0) +
            "[[particles]]\nname = \"dust\"\nspheres = [[0.05, 0.055, 0.02, 0.0005]]\ntemperature = 300.0\n"
@@ -459,7 +459,7 @@ TEST_CASE("transient cli: a diverging explicit coupling stops, names the particl
   CHECK(r.out.empty());
   CHECK(r.err.rfind("granrad: stopped: ", 0) == 0);
   CHECK(contains(r.err, "particle 0 of set 'dust'"));
-  CHECK(contains(r.err, "(step 2)"));
+  CHECK(contains(r.err, "> 2 tau"));  // the explicit stability guard, before the first step
   CHECK(contains(r.err, "reduce time.dt"));
   CHECK(contains(r.err, "explicit radiation coupling"));
   CHECK(contains(r.err, "linearization = \"implicit\""));

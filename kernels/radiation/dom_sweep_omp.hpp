@@ -3,8 +3,15 @@
 // (dom_formulas.hpp via DomSweep::sweep_direction), with the hot batch threaded:
 // - sweep_all: directions are independent within an iteration (Jacobi boundary update), so
 //   they are distributed over threads (static schedule); each writes only its own I_d.
-// - accumulate_G: cells are distributed over threads; each cell still sums its directions in
-//   index order, so G is bitwise the reference's at any thread count.
+//   Dynamic schedule, one direction at a time: a thread that runs slower takes fewer.
+// - accumulate_G: contiguous blocks of cells over threads; within a block the directions are
+//   added one after another (contiguous reads of I_d), so each cell still sums its directions
+//   in index order from 0: G is bitwise the reference's at any thread count.
+// - fill_boundary_intensities, update_walls: the boundary work of an iteration, threaded over
+//   (side, direction) and (side, face row) with the reference's per-item functions.
+// One iteration is one parallel region: the four steps are work-sharing loops in it (orphaned
+// `omp for`, with their barriers), so the threads are woken once per iteration, not four
+// times (wake-ups cost tens of microseconds, ~10 % of an iteration on a 12 000-cell mesh).
 #include "reference/radiation/dom_sweep.hpp"
 
 namespace granrad {
@@ -15,8 +22,11 @@ class DomSweepOmp final : public DomSweep {
   std::string description() const override;
 
  protected:
+  void iteration(const double* a, const double* E) override;
   void sweep_all(const double* a, const double* E) override;
   void accumulate_G() override;
+  void fill_boundary_intensities() override;
+  void update_walls() override;
 };
 
 }  // namespace granrad

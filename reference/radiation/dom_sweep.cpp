@@ -58,26 +58,25 @@ DomSweep::DomSweep(const RadiationSetup& setup)
 
 std::string DomSweep::description() const { return "dom, step scheme, " + quad_.name(); }
 
-void DomSweep::fill_boundary_intensities() {
-  for (int side = 0; side < n_sides; ++side) {
-    const auto ab = Mesh::side_axes(side);
-    const int na = mesh_.n(ab[0]), nb = mesh_.n(ab[1]);
-    const std::size_t nf = std::size_t(na) * nb;
-    auto& Ib = I_bnd_[side];
-    const bool symmetry = bnd_.sides[side].kind == BoundaryKind::symmetry;
-    for (std::size_t d : entering_[side]) {
-      double* out = Ib.data() + d * nf;
-      if (!symmetry) {
-        for (std::size_t f = 0; f < nf; ++f) out[f] = I_wall_[side][f];
-        continue;
-      }
-      // Specular reflection: what enters along d left along its mirror image.
-      const std::size_t m = quad_.mirror(d, side_axis(side));
-      for (int ib = 0; ib < nb; ++ib)
-        for (int ia = 0; ia < na; ++ia)
-          out[ia + std::size_t(na) * ib] = I_[m * ncell_ + mesh_.boundary_cell(side, ia, ib)];
-    }
+void DomSweep::fill_boundary(int side, std::size_t e) {
+  const auto ab = Mesh::side_axes(side);
+  const int na = mesh_.n(ab[0]), nb = mesh_.n(ab[1]);
+  const std::size_t nf = std::size_t(na) * nb;
+  const std::size_t d = entering_[side][e];
+  double* out = I_bnd_[side].data() + d * nf;
+  if (bnd_.sides[side].kind != BoundaryKind::symmetry) {
+    for (std::size_t f = 0; f < nf; ++f) out[f] = I_wall_[side][f];
+    return;
   }
+  // Specular reflection: what enters along d left along its mirror image.
+  const std::size_t m = quad_.mirror(d, side_axis(side));
+  for (int ib = 0; ib < nb; ++ib)
+    for (int ia = 0; ia < na; ++ia) out[ia + std::size_t(na) * ib] = I_[m * ncell_ + mesh_.boundary_cell(side, ia, ib)];
+}
+
+void DomSweep::fill_boundary_intensities() {
+  for (int side = 0; side < n_sides; ++side)
+    for (std::size_t e = 0; e < entering_[side].size(); ++e) fill_boundary(side, e);
 }
 
 void DomSweep::sweep_direction(std::size_t d, const double* a, const double* E) {
@@ -109,6 +108,13 @@ void DomSweep::sweep_direction(std::size_t d, const double* a, const double* E) 
   }
 }
 
+void DomSweep::iteration(const double* a, const double* E) {
+  fill_boundary_intensities();
+  sweep_all(a, E);
+  accumulate_G();
+  update_walls();
+}
+
 void DomSweep::sweep_all(const double* a, const double* E) {
   for (std::size_t d = 0; d < ndir(); ++d) sweep_direction(d, a, E);
 }
@@ -123,27 +129,29 @@ void DomSweep::accumulate_G() {
   for (std::size_t c = 0; c < ncell_; ++c) G_[c] = G_of_cell(c);
 }
 
-void DomSweep::update_walls() {
-  for (int side = 0; side < n_sides; ++side) {
-    const auto ab = Mesh::side_axes(side);
-    const int na = mesh_.n(ab[0]), nb = mesh_.n(ab[1]);
-    const auto& s = bnd_.sides[side];
-    for (int ib = 0; ib < nb; ++ib)
-      for (int ia = 0; ia < na; ++ia) {
-        const std::size_t f = ia + std::size_t(na) * ib;
-        const std::size_t c = mesh_.boundary_cell(side, ia, ib);
-        // Eq. 19: q_in = sum over directions hitting the wall of I (D . n).
-        double qin = 0.0;
-        for (std::size_t d : leaving_[side]) qin += outward(quad_[d], side) * I_[d * ncell_ + c];
-        q_in_[side][f] = qin;
-        if (s.kind == BoundaryKind::symmetry) {
-          q_out_[side][f] = qin;  // specular: all of it goes back
-        } else {
-          q_out_[side][f] = dom::wall_q_out(qin, s.eps[f], s.T[f]);  // Eq. 20
-          I_wall_[side][f] = dom::wall_intensity(q_out_[side][f], hemisphere_[side]);  // Eq. 21
-        }
-      }
+void DomSweep::update_wall_row(int side, int ib) {
+  const auto ab = Mesh::side_axes(side);
+  const int na = mesh_.n(ab[0]);
+  const auto& s = bnd_.sides[side];
+  for (int ia = 0; ia < na; ++ia) {
+    const std::size_t f = ia + std::size_t(na) * ib;
+    const std::size_t c = mesh_.boundary_cell(side, ia, ib);
+    // Eq. 19: q_in = sum over directions hitting the wall of I (D . n).
+    double qin = 0.0;
+    for (std::size_t d : leaving_[side]) qin += outward(quad_[d], side) * I_[d * ncell_ + c];
+    q_in_[side][f] = qin;
+    if (s.kind == BoundaryKind::symmetry) {
+      q_out_[side][f] = qin;  // specular: all of it goes back
+    } else {
+      q_out_[side][f] = dom::wall_q_out(qin, s.eps[f], s.T[f]);                    // Eq. 20
+      I_wall_[side][f] = dom::wall_intensity(q_out_[side][f], hemisphere_[side]);  // Eq. 21
+    }
   }
+}
+
+void DomSweep::update_walls() {
+  for (int side = 0; side < n_sides; ++side)
+    for (int ib = 0; ib < mesh_.n(Mesh::side_axes(side)[1]); ++ib) update_wall_row(side, ib);
 }
 
 RadiationStats DomSweep::solve(const std::vector<double>& a, const std::vector<double>& E) {
@@ -154,10 +162,7 @@ RadiationStats DomSweep::solve(const std::vector<double>& a, const std::vector<d
   st.converged = false;
   for (int it = 1; it <= spec_.max_iterations; ++it) {
     G_old_ = G_;
-    fill_boundary_intensities();
-    sweep_all(a.data(), E.data());
-    accumulate_G();
-    update_walls();
+    iteration(a.data(), E.data());
     double dmax = 0.0, gmax = 0.0;
     for (std::size_t c = 0; c < ncell_; ++c) {
       if (!std::isfinite(G_[c]))

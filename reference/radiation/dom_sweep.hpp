@@ -30,22 +30,33 @@ class DomSweep : public RadiationModel {
   double intensity(std::size_t d, std::size_t c) const { return I_[d * ncell_ + c]; }
 
  protected:
+  // Steps 1-4 of one iteration, in order; kernels run them in one threaded region.
+  virtual void iteration(const double* a, const double* E);
   // The hot batch: sweep all directions (Eq. 15) with the boundary intensities of step 1.
   virtual void sweep_all(const double* a, const double* E);
   // Eq. 11 over all cells.
   virtual void accumulate_G();
+  // Boundary work of an iteration (steps 1 and 4), per side; kernels may thread them.
+  virtual void fill_boundary_intensities();
+  virtual void update_walls();
   // One direction's sweep; the kernels call this same function.
   void sweep_direction(std::size_t d, const double* a, const double* E);
   // Eq. 11 for one cell, summing directions in index order.
   double G_of_cell(std::size_t c) const;
+  // Step 1 for one side and one entering direction (index into entering(side)).
+  void fill_boundary(int side, std::size_t entering_index);
+  // Step 4 for one row ib of faces of a side.
+  void update_wall_row(int side, int ib);
+  const std::vector<std::size_t>& entering(int side) const { return entering_[side]; }
+  const Mesh& mesh() const { return mesh_; }
+  // The direction weights w_d [sr], for kernels summing G in blocks.
+  const Quadrature& quad() const { return quad_; }
+  const double* intensities() const { return I_.data(); }
 
   std::size_t ndir() const { return quad_.size(); }
   std::size_t ncell_;
 
  private:
-  void fill_boundary_intensities();
-  void update_walls();
-
   const Mesh& mesh_;
   const RadiationBoundaries& bnd_;
   DomSpec spec_;

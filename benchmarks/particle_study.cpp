@@ -15,8 +15,8 @@
 // Reference backend. benchmarks/plot_particles.py draws docs/figures/particle_*.png;
 // benchmarks/make_particle_figures.sh does build + study + plots.
 //
-// The scenes are built in code, as in verification/cases/particle_radiation_test.cpp (the
-// helpers below are the same; a study program cannot include a test file).
+// The scenes and references are verification/support/particle_radiation_cases.hpp, shared
+// with verification/cases/particle_radiation_test.cpp.
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 
@@ -39,9 +39,11 @@
 #include "reference/driver/problem.hpp"
 #include "reference/driver/transient.hpp"
 #include "reference/radiation/dom_sweep.hpp"
+#include "verification/support/particle_radiation_cases.hpp"
 #include "verification/support/scenes.hpp"
 
 using namespace granrad;
+using namespace granrad::testing;
 namespace fs = std::filesystem;
 
 namespace {
@@ -49,129 +51,6 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Scenes and references (same as the test file)
 
-Material make_material(double rho, double c, double k, double eps) {
-  Material m;
-  m.density = rho;
-  m.heat_capacity = c;
-  m.conductivity.coeffs = {k};
-  m.emissivity = eps;
-  return m;
-}
-
-// One sphere at the centre of a cube [0, L]^3 of N^3 cells with black walls at T0.
-Scene enclosure(double L, int N, double T0, double R, double Ti, const Material& mat, int n_shell,
-                const std::string& eq18, const std::string& lin, double dt, double end) {
-  Scene s;
-  s.source = "lumped sphere in a black enclosure";
-  s.domain.lo = {0, 0, 0};
-  s.domain.hi = {L, L, L};
-  for (int a = 0; a < 3; ++a) s.faces[a] = uniform_faces(0, L, N);
-  for (int side = 0; side < 6; ++side) s.boundaries[side] = testing::wall(T0, 1.0);
-  s.radiation_model = "dom";
-  s.dom = testing::fvdom(4, 3, 2, 1e-12);
-  ParticleSetSpec ps;
-  ps.name = "sphere";
-  ps.spheres = {SphereRecord{L / 2, L / 2, L / 2, R, Ti, 0, 1}};
-  ps.temperature = Ti;
-  ps.material = mat;
-  ps.n_shell = n_shell;
-  s.particles = {ps};
-  s.coupling.eq18 = eq18;
-  s.coupling.linearization = lin;
-  s.coupling.every = 1;
-  s.time.dt = dt;
-  s.time.end = end;
-  return s;
-}
-
-// Random sequential addition of n non-overlapping spheres of radius R in [0, L]^3 (fixed
-// seed, portable draws).
-std::vector<SphereRecord> rsa(std::size_t n, double R, double L, unsigned long long seed) {
-  std::mt19937_64 gen(seed);
-  auto u = [&] { return double(gen() >> 11) * 0x1.0p-53; };
-  std::vector<SphereRecord> out;
-  for (std::size_t tries = 0; out.size() < n; ++tries) {
-    if (tries > 1000 * n) throw std::runtime_error("rsa: packing too dense");
-    const double x = R + (L - 2 * R) * u(), y = R + (L - 2 * R) * u(), z = R + (L - 2 * R) * u();
-    bool ok = true;
-    for (const auto& s : out)
-      if ((s.x - x) * (s.x - x) + (s.y - y) * (s.y - y) + (s.z - z) * (s.z - z) < 4 * R * R) {
-        ok = false;
-        break;
-      }
-    if (ok) out.push_back({x, y, z, R, std::numeric_limits<double>::quiet_NaN(), -1, out.size() + 1});
-  }
-  return out;
-}
-
-// Closed 0.2 m box, 10^3 cells (the paper's 0.02 m), grey walls at fixed temperatures (a hot
-// top), n resting particles of radius 5 mm at 300 K, radiation only.
-Scene closed_box(std::size_t n, const std::string& eq18, const std::string& lin, double dt, double end) {
-  const double L = 0.2;
-  Scene s;
-  s.source = "closed radiative box";
-  s.domain.lo = {0, 0, 0};
-  s.domain.hi = {L, L, L};
-  for (int a = 0; a < 3; ++a) s.faces[a] = uniform_faces(0, L, 10);
-  for (int side = 0; side < 6; ++side) s.boundaries[side] = testing::wall(400, 0.9);
-  s.boundaries[4] = testing::wall(500, 0.6);
-  s.boundaries[5] = testing::wall(1200, 0.8);
-  s.radiation_model = "dom";
-  s.dom = testing::fvdom(4, 3, 2, 1e-12);
-  ParticleSetSpec ps;
-  ps.name = "beads";
-  ps.spheres = rsa(n, 0.005, L, 12345);
-  ps.temperature = 300;
-  ps.material = make_material(2500, 800, 1.5, 0.9);
-  ps.n_shell = 5;
-  s.particles = {ps};
-  s.coupling.eq18 = eq18;
-  s.coupling.linearization = lin;
-  s.coupling.every = 1;
-  s.time.dt = dt;
-  s.time.end = end;
-  return s;
-}
-
-// Lumped ODE dT/dt = k (T0^4 - T^4), GSL rk8pd, tight tolerances; T at the given times.
-struct OdeParams {
-  double k, T0;
-};
-int lumped_rhs(double, const double y[], double f[], void* params) {
-  const auto* p = static_cast<const OdeParams*>(params);
-  const double T = y[0];
-  f[0] = p->k * (p->T0 * p->T0 * p->T0 * p->T0 - T * T * T * T);
-  return GSL_SUCCESS;
-}
-std::vector<double> lumped_ode(double k, double T0, double Ti, const std::vector<double>& times) {
-  OdeParams prm{k, T0};
-  gsl_odeiv2_system sys{lumped_rhs, nullptr, 1, &prm};
-  gsl_odeiv2_driver* d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-6, 1e-11, 1e-13);
-  double t = 0, y[1] = {Ti};
-  std::vector<double> out;
-  for (double ti : times) {
-    if (ti > t && gsl_odeiv2_driver_apply(d, &t, ti, y) != GSL_SUCCESS) throw std::runtime_error("ODE failed");
-    out.push_back(y[0]);
-  }
-  gsl_odeiv2_driver_free(d);
-  return out;
-}
-// k of the lumped sphere: eps A sigma / (m c) = 3 eps sigma / (rho c R).
-double lumped_k(const Material& m, double R) { return 3 * m.emissivity * sigma_sb / (m.density * m.heat_capacity * R); }
-
-// Own-emission bias of the step-scheme DOM in the particle's (cubic, width h) cell whose
-// inflow is the enclosure's isotropic I0: I_c,d = I0 + beta_d (S - I0), S = sigma T_p^4/pi,
-// beta_d = a w_d V / (h^2 (|Dx|+|Dy|+|Dz|) + a w_d V); so G_c/4 - sigma T_p^4 =
-// (1 - b)(sigma T0^4 - sigma T_p^4) with b = sum_d w_d beta_d / (4 pi). aV = a_c V_c.
-double own_emission_bias(const Quadrature& Q, double h, double aV) {
-  double b = 0;
-  for (std::size_t d = 0; d < Q.size(); ++d) {
-    const auto& D = Q[d].D;
-    const double F = h * h * (std::abs(D[0]) + std::abs(D[1]) + std::abs(D[2]));
-    b += Q[d].w * aV * Q[d].w / (F + aV * Q[d].w);
-  }
-  return b / (4 * pi);
-}
 
 double mean_T(const Problem& p, std::size_t i) {
   const auto& ps = p.particles[0];

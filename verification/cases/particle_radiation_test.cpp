@@ -38,6 +38,7 @@
 #include "reference/driver/problem.hpp"
 #include "reference/driver/transient.hpp"
 #include "reference/radiation/dom_sweep.hpp"
+#include "verification/support/particle_radiation_cases.hpp"
 #include "verification/support/run.hpp"
 #include "verification/support/scenes.hpp"
 
@@ -46,131 +47,27 @@ using namespace granrad::testing;
 
 namespace {
 
-Material make_material(double rho, double c, double k, double eps) {
-  Material m;
-  m.density = rho;
-  m.heat_capacity = c;
-  m.conductivity.coeffs = {k};
-  m.emissivity = eps;
-  return m;
-}
 
 constexpr double L_enc = 0.3, T0 = 1000, Ti = 300;
+
+// The enclosure of this file (0.3 m cube, walls at T0, sphere starting at Ti).
+Scene enclosure(int N, double R, const Material& mat, int n_shell, const std::string& eq18, const std::string& lin,
+                double dt, double end) {
+  return testing::enclosure(L_enc, N, T0, R, Ti, mat, n_shell, eq18, lin, dt, end);
+}
+// The lumped ODE from Ti towards T0 (GSL rk8pd, absolute 1e-11 K, relative 1e-13).
+std::vector<double> lumped_ode(double k, const std::vector<double>& times) {
+  gsl_set_error_handler_off();
+  return testing::lumped_ode(k, T0, Ti, times);
+}
 // rho c = 1e6 J/(m^3 K); k = 1e4 W/(m K): radiative Biot number 4 eps sigma T0^3 R / k ~ 2e-5
 // at R = 1 mm (lumped); eps = 0.9.
 const Material lumped_mat = make_material(1000, 1000, 1e4, 0.9);
 
-// One sphere at the centre of a cube [0, L]^3 of N^3 cells with black walls at T0.
-Scene enclosure(int N, double R, const Material& mat, int n_shell, const std::string& eq18, const std::string& lin,
-                double dt, double end) {
-  Scene s;
-  s.source = "lumped sphere in a black enclosure";
-  s.domain.lo = {0, 0, 0};
-  s.domain.hi = {L_enc, L_enc, L_enc};
-  for (int a = 0; a < 3; ++a) s.faces[a] = uniform_faces(0, L_enc, N);
-  for (int side = 0; side < 6; ++side) s.boundaries[side] = wall(T0, 1.0);
-  s.radiation_model = "dom";
-  s.dom = fvdom(4, 3, 2, 1e-12);
-  ParticleSetSpec ps;
-  ps.name = "sphere";
-  ps.spheres = {SphereRecord{L_enc / 2, L_enc / 2, L_enc / 2, R, Ti, 0, 1}};
-  ps.temperature = Ti;
-  ps.material = mat;
-  ps.n_shell = n_shell;
-  s.particles = {ps};
-  s.coupling.eq18 = eq18;
-  s.coupling.linearization = lin;
-  s.coupling.every = 1;
-  s.time.dt = dt;
-  s.time.end = end;
-  return s;
-}
 
-// Random sequential addition of n non-overlapping spheres of radius R in [0, L]^3.
-std::vector<SphereRecord> rsa(std::size_t n, double R, double L, unsigned long long seed) {
-  std::mt19937_64 gen(seed);
-  auto u = [&] { return double(gen() >> 11) * 0x1.0p-53; };
-  std::vector<SphereRecord> out;
-  for (std::size_t tries = 0; out.size() < n; ++tries) {
-    if (tries > 1000 * n) throw std::runtime_error("rsa: packing too dense");
-    const double x = R + (L - 2 * R) * u(), y = R + (L - 2 * R) * u(), z = R + (L - 2 * R) * u();
-    bool ok = true;
-    for (const auto& s : out)
-      if ((s.x - x) * (s.x - x) + (s.y - y) * (s.y - y) + (s.z - z) * (s.z - z) < 4 * R * R) {
-        ok = false;
-        break;
-      }
-    if (ok) out.push_back({x, y, z, R, std::numeric_limits<double>::quiet_NaN(), -1, out.size() + 1});
-  }
-  return out;
-}
 
-// Closed 0.2 m box of 10^3 cells (the paper's 0.02 m cells), grey walls: four at 400 K
-// (eps 0.9), zmin 500 K (eps 0.6), zmax 1200 K (eps 0.8); n resting glass-like spheres of
-// R = 5 mm at 300 K, 5 shells; radiation only.
-Scene closed_box(std::size_t n, const std::string& eq18, const std::string& lin, double dt, double end) {
-  const double L = 0.2;
-  Scene s;
-  s.source = "closed radiative box";
-  s.domain.lo = {0, 0, 0};
-  s.domain.hi = {L, L, L};
-  for (int a = 0; a < 3; ++a) s.faces[a] = uniform_faces(0, L, 10);
-  for (int side = 0; side < 6; ++side) s.boundaries[side] = wall(400, 0.9);
-  s.boundaries[4] = wall(500, 0.6);
-  s.boundaries[5] = wall(1200, 0.8);
-  s.radiation_model = "dom";
-  s.dom = fvdom(4, 3, 2, 1e-12);
-  ParticleSetSpec ps;
-  ps.name = "beads";
-  ps.spheres = rsa(n, 0.005, L, 12345);
-  ps.temperature = 300;
-  ps.material = make_material(2500, 800, 1.5, 0.9);
-  ps.n_shell = 5;
-  s.particles = {ps};
-  s.coupling.eq18 = eq18;
-  s.coupling.linearization = lin;
-  s.coupling.every = 1;
-  s.time.dt = dt;
-  s.time.end = end;
-  return s;
-}
 
-// dT/dt = k (T0^4 - T^4) with GSL rk8pd (absolute 1e-11 K, relative 1e-13); T at `times`.
-struct OdeParams {
-  double k;
-};
-int lumped_rhs(double, const double y[], double f[], void* params) {
-  const double k = static_cast<const OdeParams*>(params)->k, T = y[0];
-  f[0] = k * (T0 * T0 * T0 * T0 - T * T * T * T);
-  return GSL_SUCCESS;
-}
-std::vector<double> lumped_ode(double k, const std::vector<double>& times) {
-  gsl_set_error_handler_off();
-  OdeParams prm{k};
-  gsl_odeiv2_system sys{lumped_rhs, nullptr, 1, &prm};
-  gsl_odeiv2_driver* d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-6, 1e-11, 1e-13);
-  double t = 0, y[1] = {Ti};
-  std::vector<double> out;
-  for (double ti : times) {
-    if (ti > t) REQUIRE(gsl_odeiv2_driver_apply(d, &t, ti, y) == GSL_SUCCESS);
-    out.push_back(y[0]);
-  }
-  gsl_odeiv2_driver_free(d);
-  return out;
-}
-// eps A sigma/(m c) of a sphere: 3 eps sigma/(rho c R).
-double lumped_k(const Material& m, double R) { return 3 * m.emissivity * sigma_sb / (m.density * m.heat_capacity * R); }
 
-// b of the header for a cubic cell of width h; aV = a_c V_c of the particle's cell.
-double own_emission_bias(const Quadrature& Q, double h, double aV) {
-  double b = 0;
-  for (std::size_t d = 0; d < Q.size(); ++d) {
-    const auto& D = Q[d].D;
-    const double F = h * h * (std::abs(D[0]) + std::abs(D[1]) + std::abs(D[2]));
-    b += Q[d].w * aV * Q[d].w / (F + aV * Q[d].w);
-  }
-  return b / (4 * pi);
-}
 
 // The rate factor phi (1 - b) of the enclosure scene for a reading.
 double model_factor(int N, double R, const std::string& eq18, double* phi_out = nullptr, double* b_out = nullptr) {
@@ -185,27 +82,6 @@ double model_factor(int N, double R, const std::string& eq18, double* phi_out = 
   return phi * (1 - b);
 }
 
-struct Trace {
-  std::vector<double> t, Ts;
-  bool failed = false;
-};
-Trace run_trace(const Scene& s) {
-  register_kernels();
-  auto p = assemble(s);
-  Problem* pp = p.get();
-  Trace tr;
-  TransientHooks hooks;
-  hooks.progress = [&](double t, double, double) {
-    tr.t.push_back(t);
-    tr.Ts.push_back(pp->particles[0].surface_T(0));
-  };
-  try {
-    run_transient(*p, hooks);
-  } catch (const SolverError&) {
-    tr.failed = true;
-  }
-  return tr;
-}
 
 // Surface temperature at time t (a multiple of the step).
 double at(const Trace& tr, double t) {

@@ -24,6 +24,7 @@
 #include "reference/driver/problem.hpp"
 #include "reference/particles/particle_set.hpp"
 #include "reference/scene/scene.hpp"
+#include "verification/support/scene_text.hpp"
 
 using namespace granrad;
 namespace fs = std::filesystem;
@@ -32,84 +33,39 @@ namespace {
 
 const std::string data_dir = GRANRAD_SOURCE_DIR "/verification/data";
 
-// A scene as ordered TOML sections of `key = value` lines ("" is the top level; a section
-// named "[particles]" is written as the array-of-tables header [[particles]]).
-class SceneText {
- public:
-  // The valid scene with one inline particle set every bad case starts from.
-  SceneText() {
-    set("", "title", "\"particles\"");
-    set("domain", "min", "[0.0, 0.0, 0.0]");
-    set("domain", "max", "[1.0, 0.5, 0.25]");
-    set("mesh", "cells", "[4, 3, 2]");
+using testing::SceneText;
+
+// The valid scene with one inline particle set every bad case starts from.
+SceneText valid_scene() {
+  SceneText t;
+    t.set("", "title", "\"particles\"");
+    t.set("domain", "min", "[0.0, 0.0, 0.0]");
+    t.set("domain", "max", "[1.0, 0.5, 0.25]");
+    t.set("mesh", "cells", "[4, 3, 2]");
     for (const char* side : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"}) {
       const std::string s = std::string("boundaries.") + side;
-      set(s, "type", "\"wall\"");
-      set(s, "temperature", "300.0");
-      set(s, "emissivity", "1.0");
+      t.set(s, "type", "\"wall\"");
+      t.set(s, "temperature", "300.0");
+      t.set(s, "emissivity", "1.0");
     }
-    set("radiation", "model", "\"dom\"");
-    set("radiation", "n_theta", "2");
-    set("radiation", "n_phi", "1");
-    set("[particles]", "name", "\"beads\"");
-    set("[particles]", "spheres", "[[0.2, 0.2, 0.1, 0.05], [0.6, 0.3, 0.12, 0.04]]");
-    set("[particles]", "temperature", "350.0");
-    set("particles.material", "density", "2500.0");
-    set("particles.material", "heat_capacity", "800.0");
-    set("particles.material", "conductivity", "1.2");
-    set("particles.material", "emissivity", "0.9");
-    set("time", "dt", "0.1");
-    set("time", "end", "1.0");
-  }
+    t.set("radiation", "model", "\"dom\"");
+    t.set("radiation", "n_theta", "2");
+    t.set("radiation", "n_phi", "1");
+    t.set("[particles]", "name", "\"beads\"");
+    t.set("[particles]", "spheres", "[[0.2, 0.2, 0.1, 0.05], [0.6, 0.3, 0.12, 0.04]]");
+    t.set("[particles]", "temperature", "350.0");
+    t.set("particles.material", "density", "2500.0");
+    t.set("particles.material", "heat_capacity", "800.0");
+    t.set("particles.material", "conductivity", "1.2");
+    t.set("particles.material", "emissivity", "0.9");
+    t.set("time", "dt", "0.1");
+    t.set("time", "end", "1.0");
+    return t;
+}
 
-  SceneText& set(const std::string& section, const std::string& key, const std::string& value) {
-    auto& lines = find_or_add(section);
-    for (auto& kv : lines)
-      if (kv.first == key) { kv.second = value; return *this; }
-    lines.emplace_back(key, value);
-    return *this;
-  }
-  SceneText& erase(const std::string& section, const std::string& key) {
-    for (auto& s : sections_)
-      if (s.first == section)
-        for (auto it = s.second.begin(); it != s.second.end(); ++it)
-          if (it->first == key) { s.second.erase(it); return *this; }
-    FAIL("test helper: no key " << section << "." << key);
-    return *this;
-  }
-  SceneText& erase(const std::string& section) {
-    for (auto it = sections_.begin(); it != sections_.end(); ++it)
-      if (it->first == section) { sections_.erase(it); return *this; }
-    FAIL("test helper: no section " << section);
-    return *this;
-  }
-  // Raw TOML appended at the end (a second [[particles]] set, [[gas.region]] tables, ...).
-  SceneText& append(const std::string& raw) { tail_ += raw; return *this; }
-
-  std::string str() const {
-    std::ostringstream o;
-    for (const auto& [name, lines] : sections_) {
-      if (!name.empty()) o << "\n[" << name << "]\n";
-      for (const auto& [k, v] : lines) o << k << " = " << v << "\n";
-    }
-    o << tail_;
-    return o.str();
-  }
-
- private:
-  std::vector<std::pair<std::string, std::string>>& find_or_add(const std::string& section) {
-    for (auto& s : sections_)
-      if (s.first == section) return s.second;
-    sections_.emplace_back(section, std::vector<std::pair<std::string, std::string>>{});
-    return sections_.back().second;
-  }
-  std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> sections_;
-  std::string tail_;
-};
-
-SceneText valid() { return SceneText(); }
+SceneText valid() { return valid_scene(); }
 // The same scene without particles (and so without [time]): a steady radiation solve.
-SceneText no_particles() { return SceneText().erase("[particles]").erase("particles.material").erase("time"); }
+SceneText no_particles() { return valid_scene().erase("[particles]").erase("particles.material").erase("time"); }
 
 Scene parse(const SceneText& t) { return parse_scene_text(t.str(), "bad.toml"); }
 
@@ -139,22 +95,7 @@ void expect_error(const SceneText& t, const std::string& key, std::initializer_l
 
 const std::string unused = "unknown or unused key";
 
-// A fresh, empty directory under the system's temporary directory, removed at the end.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static std::atomic<int> counter{0};
-    path = fs::temp_directory_path() /
-           ("granrad_particle_scene_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  fs::path operator/(const std::string& name) const { return path / name; }
-};
+using testing::TempDir;
 
 void write(const fs::path& file, const std::string& text) {
   fs::create_directories(file.parent_path());

@@ -17,27 +17,13 @@
 
 #include "reference/cli/cli.hpp"
 #include "reference/scene/embedded.hpp"
+#include "verification/support/scene_text.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh, empty directory under the system's temporary directory, removed at the end.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static std::atomic<int> counter{0};
-    path = fs::temp_directory_path() /
-           ("granrad_cli_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  fs::path operator/(const std::string& name) const { return path / name; }
-};
+using granrad::testing::TempDir;
 
 std::string read(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);

@@ -16,84 +16,40 @@
 #include "reference/mesh/mesh.hpp"
 #include "reference/scene/embedded.hpp"
 #include "reference/scene/scene.hpp"
+#include "verification/support/scene_text.hpp"
 
 using namespace granrad;
 
 namespace {
 
-// A scene as ordered TOML sections of `key = value` lines ("" is the top level).
-class SceneText {
- public:
-  // The valid minimal scene every bad case starts from.
-  SceneText() {
-    set("", "title", "\"minimal\"");
-    set("domain", "min", "[0.0, 0.0, 0.0]");
-    set("domain", "max", "[1.0, 0.5, 0.25]");
-    set("mesh", "cells", "[4, 3, 2]");
+using testing::SceneText;
+
+// The valid minimal scene every bad case starts from.
+SceneText valid_scene() {
+  SceneText t;
+    t.set("", "title", "\"minimal\"");
+    t.set("domain", "min", "[0.0, 0.0, 0.0]");
+    t.set("domain", "max", "[1.0, 0.5, 0.25]");
+    t.set("mesh", "cells", "[4, 3, 2]");
     for (const char* side : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"}) {
       const std::string s = std::string("boundaries.") + side;
-      set(s, "type", "\"wall\"");
-      set(s, "temperature", "300.0");
-      set(s, "emissivity", "1.0");
+      t.set(s, "type", "\"wall\"");
+      t.set(s, "temperature", "300.0");
+      t.set(s, "emissivity", "1.0");
     }
-    set("medium", "absorption", "0.5");
-    set("medium", "temperature", "400.0");
-    set("radiation", "model", "\"dom\"");
-    set("radiation", "quadrature", "\"fvdom\"");
-    set("radiation", "n_theta", "4");
-    set("radiation", "n_phi", "2");
-    set("radiation", "tolerance", "1e-6");
-    set("radiation", "max_iterations", "50");
-    set("kernels", "backend", "\"reference\"");
-  }
+    t.set("medium", "absorption", "0.5");
+    t.set("medium", "temperature", "400.0");
+    t.set("radiation", "model", "\"dom\"");
+    t.set("radiation", "quadrature", "\"fvdom\"");
+    t.set("radiation", "n_theta", "4");
+    t.set("radiation", "n_phi", "2");
+    t.set("radiation", "tolerance", "1e-6");
+    t.set("radiation", "max_iterations", "50");
+    t.set("kernels", "backend", "\"reference\"");
+    return t;
+}
 
-  // Set (replace or add) `key = value` in a section; adds the section if missing.
-  SceneText& set(const std::string& section, const std::string& key, const std::string& value) {
-    auto& lines = find_or_add(section);
-    for (auto& kv : lines)
-      if (kv.first == key) { kv.second = value; return *this; }
-    lines.emplace_back(key, value);
-    return *this;
-  }
-  SceneText& erase(const std::string& section, const std::string& key) {
-    for (auto& s : sections_)
-      if (s.first == section)
-        for (auto it = s.second.begin(); it != s.second.end(); ++it)
-          if (it->first == key) { s.second.erase(it); return *this; }
-    FAIL("test helper: no key " << section << "." << key);
-    return *this;
-  }
-  SceneText& erase(const std::string& section) {
-    for (auto it = sections_.begin(); it != sections_.end(); ++it)
-      if (it->first == section) { sections_.erase(it); return *this; }
-    FAIL("test helper: no section " << section);
-    return *this;
-  }
-  // Raw TOML appended at the end (e.g. a syntax error, [[medium.region]] tables).
-  SceneText& append(const std::string& raw) { tail_ += raw; return *this; }
-
-  std::string str() const {
-    std::ostringstream o;
-    for (const auto& [name, lines] : sections_) {
-      if (!name.empty()) o << "\n[" << name << "]\n";
-      for (const auto& [k, v] : lines) o << k << " = " << v << "\n";
-    }
-    o << tail_;
-    return o.str();
-  }
-
- private:
-  std::vector<std::pair<std::string, std::string>>& find_or_add(const std::string& section) {
-    for (auto& s : sections_)
-      if (s.first == section) return s.second;
-    sections_.emplace_back(section, std::vector<std::pair<std::string, std::string>>{});
-    return sections_.back().second;
-  }
-  std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> sections_;
-  std::string tail_;
-};
-
-SceneText valid() { return SceneText(); }
+SceneText valid() { return valid_scene(); }
 
 Scene parse(const SceneText& t) { return parse_scene_text(t.str(), "bad.toml"); }
 

@@ -2,7 +2,8 @@
 // OpenMP twin of reference/radiation/dom_sweep: the same iteration and the same formulas
 // (dom_formulas.hpp via DomSweep::sweep_direction), with the hot batch threaded:
 // - sweep_all: directions are independent within an iteration (Jacobi boundary update), so
-//   they are distributed over threads (static schedule); each writes only its own I_d.
+//   they are distributed over threads (static schedule), in pairs of the same octant swept
+//   together (sweep_pair); each writes only its own I_d.
 //   Dynamic schedule, one direction at a time: a thread that runs slower takes fewer.
 // - accumulate_G: contiguous blocks of cells over threads; within a block the directions are
 //   added one after another (contiguous reads of I_d), so each cell still sums its directions
@@ -12,13 +13,16 @@
 // One iteration is one parallel region: the four steps are work-sharing loops in it (orphaned
 // `omp for`, with their barriers), so the threads are woken once per iteration, not four
 // times (wake-ups cost tens of microseconds, ~10 % of an iteration on a 12 000-cell mesh).
+#include <utility>
+#include <vector>
+
 #include "reference/radiation/dom_sweep.hpp"
 
 namespace granrad {
 
 class DomSweepOmp final : public DomSweep {
  public:
-  using DomSweep::DomSweep;
+  explicit DomSweepOmp(const RadiationSetup& setup);
   std::string description() const override;
 
  protected:
@@ -27,6 +31,14 @@ class DomSweepOmp final : public DomSweep {
   void accumulate_G() override;
   void fill_boundary_intensities() override;
   void update_walls() override;
+
+ private:
+  // Two directions of the same octant swept in one pass: the same cell order, the same
+  // per-cell formula (dom::step_intensity with the same operands), two independent
+  // dependency chains per cell, so the core overlaps them (the sweep is latency-bound:
+  // docs/performance.md).
+  void sweep_pair(std::size_t d1, std::size_t d2, const double* a, const double* E);
+  std::vector<std::pair<std::size_t, std::size_t>> pairs_;  // second == first: single
 };
 
 }  // namespace granrad

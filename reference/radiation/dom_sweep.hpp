@@ -52,6 +52,12 @@ class DomSweep : public RadiationModel {
   // The direction weights w_d [sr], for kernels summing G in blocks.
   const Quadrature& quad() const { return quad_; }
   const double* intensities() const { return I_.data(); }
+  double* intensities(std::size_t d) { return I_.data() + d * ncell_; }
+  // Entering intensities of direction d on a side (faces indexed as in mesh.hpp).
+  const double* entering_intensity(int side, std::size_t d) const {
+    return I_bnd_[side].data() + d * mesh_.side_faces(side);
+  }
+  const std::vector<double>& widths(int axis) const { return axis == 0 ? dx_ : axis == 1 ? dy_ : dz_; }
 
   std::size_t ndir() const { return quad_.size(); }
   std::size_t ncell_;

@@ -1,7 +1,8 @@
 // Reference and kernels stay equal (issue 2, item 5): the OpenMP DOM kernel gives the
 // reference's G and wall fluxes to 1e-12 relative on the same scenes, for 1 and 2 threads,
 // and is deterministic at a fixed thread count. (By construction it is bitwise equal: the
-// same per-cell formula and the same direction order in every sum; the 1e-12 bound is the
+// same per-cell formula with the same operands, pairs of directions swept together but each
+// with its own chain, and the same direction order in every sum; the 1e-12 bound is the
 // issue's contract, leaving room for future kernels that reorder sums.)
 #include <catch2/catch.hpp>
 
@@ -29,13 +30,16 @@ Scene scene_named(const std::string& name) {
   if (name == "irregular-fvdom") return irregular_box(fvdom(4, 3, 2, 1e-10));
   if (name == "irregular-sn8") return irregular_box(sn(8, 1e-10), false);
   if (name == "irregular-axis-y") return irregular_box(fvdom(6, 4, 1, 1e-10));
+  // 3 directions per octant: the kernel sweeps one pair and one single direction.
+  if (name == "irregular-sn4") return irregular_box(sn(4, 1e-10));
   return slab_scene(1.0, 50, 1.0, 500, wall(300, 0.5), wall(900, 0.8), fvdom(8, 6, 2, 1e-10));
 }
 
 }  // namespace
 
 TEST_CASE("openmp DOM kernel equals the reference", "[equivalence]") {
-  const std::string name = GENERATE("default", "irregular-fvdom", "irregular-sn8", "irregular-axis-y", "slab");
+  const std::string name =
+      GENERATE("default", "irregular-fvdom", "irregular-sn8", "irregular-axis-y", "irregular-sn4", "slab");
   const int threads = GENERATE(1, 2);
   INFO(name << ", " << threads << " thread(s)");
   auto ref = run(scene_named(name), "reference");

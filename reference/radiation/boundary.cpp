@@ -19,6 +19,8 @@ RadiationBoundaries make_radiation_boundaries(const Mesh& mesh, const std::array
         c[side_axis(side)] = side_is_max(side) ? mesh.hi(side_axis(side)) : mesh.lo(side_axis(side));
         c[ab[0]] = mesh.centre(ab[0], ia);
         c[ab[1]] = mesh.centre(ab[1], ib);
+        // A profile is sampled at the face centre (the face's mean to second order).
+        if (in.profile_axis >= 0) s.T[ia + std::size_t(mesh.n(ab[0])) * ib] = in.temperature_at(c[in.profile_axis]);
         for (const auto& p : in.patches)
           if (p.box.contains(c)) {
             s.T[ia + std::size_t(mesh.n(ab[0])) * ib] = p.temperature;

@@ -107,7 +107,28 @@ BoundarySpec read_boundary(const TomlTable& t, int side, const Box& domain) {
     return b;
   }
   b.kind = BoundaryKind::wall;
-  b.temperature = require_nonnegative(t, "temperature", t.get_double("temperature"));
+  if (t.has("temperature") == t.has("temperature_profile"))
+    t.fail("", "give exactly one of 'temperature' [K] or 'temperature_profile' {axis, coefficients}");
+  if (t.has("temperature")) {
+    b.temperature = require_nonnegative(t, "temperature", t.get_double("temperature"));
+  } else {
+    auto pr = t.get_table("temperature_profile");
+    const std::string ax = pr.get_string("axis");
+    require_choice(pr, "axis", ax, {"x", "y", "z"});
+    b.profile_axis = ax == "x" ? 0 : ax == "y" ? 1 : 2;
+    if (b.profile_axis == side_axis(side))
+      pr.fail("axis", "must lie in the wall's plane (the wall is normal to " + ax + ")");
+    b.profile = pr.get_doubles("coefficients");
+    if (b.profile.empty() || b.profile.size() > 8) pr.fail("coefficients", "needs 1 to 8 coefficients c0, c1, ...");
+    pr.finish();
+    // The profile must stay positive over the wall (checked at 65 points, ends included).
+    const double lo = domain.lo[b.profile_axis], hi = domain.hi[b.profile_axis];
+    for (int k = 0; k <= 64; ++k) {
+      const double x = lo + (hi - lo) * k / 64.0;
+      if (!(b.temperature_at(x) > 0))
+        t.fail("temperature_profile", "T(" + show(x) + ") = " + show(b.temperature_at(x)) + " K is not positive");
+    }
+  }
   b.emissivity = require_emissivity(t, "emissivity", t.get_double("emissivity"));
   if (t.has("patch")) {
     for (const auto& p : t.get_tables("patch")) {

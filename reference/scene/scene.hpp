@@ -31,7 +31,17 @@ struct WallPatch {
 
 struct BoundarySpec {
   BoundaryKind kind = BoundaryKind::wall;
-  double temperature = 0;  // [K]   (wall)
+  double temperature = 0;  // [K]   (wall; uniform unless a profile is given)
+  // Optional temperature profile along a coordinate (the De Beer side walls, cases.md):
+  // T(s) = sum_i c_i s^i [K], s the face-centre coordinate [m] along profile_axis.
+  int profile_axis = -1;             // -1: uniform temperature
+  std::vector<double> profile;       // c_0, c_1, ... [K/m^i]
+  double temperature_at(double s) const {
+    if (profile_axis < 0) return temperature;
+    double T = 0;
+    for (auto it = profile.rbegin(); it != profile.rend(); ++it) T = T * s + *it;  // Horner
+    return T;
+  }
   double emissivity = 1;   // [-]   (wall), grey and diffuse, Eqs. 19-21
   std::vector<WallPatch> patches;
 };

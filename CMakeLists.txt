@@ -59,6 +59,7 @@ add_library(granrad_reference STATIC
   reference/driver/transient.cpp
   reference/io/output_dir.cpp
   reference/io/writers.cpp
+  reference/packing/dem.cpp
 
 )
 add_library(granrad::reference ALIAS granrad_reference)

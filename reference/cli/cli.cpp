@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <memory>
 #include <iomanip>
@@ -14,6 +15,7 @@
 #include "reference/driver/transient.hpp"
 #include "reference/io/output_dir.hpp"
 #include "reference/io/writers.hpp"
+#include "reference/packing/dem.hpp"
 #include "reference/scene/embedded.hpp"
 
 namespace granrad {
@@ -112,6 +114,41 @@ int run(const std::string& scene_file, const std::string& out_dir, const std::st
   return 0;
 }
 
+// `granrad pack PACK.toml --out packing.csv`: settle a DEM bed (docs/packing.md); writes the
+// packing and, beside it, <stem>_contacts.csv, both moved into place only when complete.
+int pack(const std::string& pack_file, const std::string& out_file, bool quiet, std::ostream& out) {
+  const dem::PackSpec spec = dem::load_pack_file(pack_file);
+  const std::filesystem::path target = std::filesystem::absolute(out_file);
+  if (target.filename().empty()) throw InputError(out_file, "--out", "must name a file (packing.csv)");
+  const std::string name = target.filename().string();
+  const std::string contacts = target.stem().string() + "_contacts.csv";
+  const auto t0 = std::chrono::steady_clock::now();
+  const dem::Bed bed = dem::settle(spec);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const dem::BedStats st = dem::bed_stats(spec, bed);
+  OutputDir dir(target.parent_path());
+  std::ostringstream c;
+  c.precision(6);
+  c << "DEM packing: " << (spec.title.empty() ? pack_file : spec.title) << "\n"
+    << bed.size() << " spheres of r = " << spec.radius << " m, seed " << spec.seed
+    << (spec.thin_to > 0 ? ", thinned from " + std::to_string(spec.count) + " (thin_seed " + std::to_string(spec.thin_seed) + ")" : "")
+    << "\nsettled: t = " << bed.time << " s, " << bed.steps << " steps of " << bed.dt << " s, kinetic energy per particle "
+    << bed.ke_final << " m g R\nheight " << st.height << " m, porosity " << st.porosity << ", mean coordination "
+    << st.mean_coordination << "\nmade by granrad pack " << GRANRAD_VERSION << " (" << GRANRAD_GIT << ")";
+  dem::write_packing_csv(dir.file(name).string(), bed, c.str());
+  dem::write_contacts_csv(dir.file(contacts).string(), bed);
+  dir.commit();
+  if (!quiet) {
+    out << "granrad pack: " << bed.size() << " spheres settled in " << bed.time << " s simulated (" << bed.steps
+        << " steps, dt " << bed.dt << " s; " << secs << " s wall)\n"
+        << "  height " << st.height << " m, porosity " << st.porosity << ", mean coordination " << st.mean_coordination
+        << ", contacts " << st.pair_contacts << " pair + " << st.wall_contacts << " wall, overlap mean "
+        << st.mean_overlap << " m, max " << st.max_overlap << " m\n"
+        << "  wrote " << (dir.target() / name).string() << " and " << contacts << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int granrad_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -132,12 +169,17 @@ int granrad_main(const std::vector<std::string>& args, std::ostream& out, std::o
   auto* check_cmd = app.add_subcommand("check", "validate a scene file and write nothing");
   check_cmd->add_option("scene", check_file, "scene file (TOML)")->required()->check(CLI::ExistingFile);
   auto* scene_cmd = app.add_subcommand("scene", "print the embedded default scene (data/scenes/default.toml)");
+  std::string pack_file, pack_out;
+  auto* pack_cmd = app.add_subcommand("pack", "settle a DEM packing (PACK.toml, docs/packing.md) and write its CSV");
+  pack_cmd->add_option("pack", pack_file, "packing spec (TOML)")->required()->check(CLI::ExistingFile);
+  pack_cmd->add_option("--out", pack_out, "packing CSV to write (contacts go to <stem>_contacts.csv beside it)")->required();
+  pack_cmd->add_flag("--quiet,-q", quiet, "print nothing on success");
 
   std::vector<std::string> rev(args.rbegin(), args.rend());
   if (!rev.empty()) rev.pop_back();  // program name
   if (!rev.empty() && !rev.back().empty() && rev.back()[0] != '-' && rev.back() != "run" && rev.back() != "check" &&
-      rev.back() != "scene") {
-    err << "granrad: unknown subcommand '" << rev.back() << "'; valid: run, check, scene (see granrad --help)\n";
+      rev.back() != "scene" && rev.back() != "pack") {
+    err << "granrad: unknown subcommand '" << rev.back() << "'; valid: run, check, scene, pack (see granrad --help)\n";
     return 2;
   }
   try {
@@ -164,6 +206,7 @@ int granrad_main(const std::vector<std::string>& args, std::ostream& out, std::o
           << s.faces[2].size() - 1 << " cells, radiation " << s.radiation_model << ")\n";
       return 0;
     }
+    if (*pack_cmd) return pack(pack_file, pack_out, quiet, out);
     if (*scene_cmd) {
       out << default_scene_text();
       return 0;

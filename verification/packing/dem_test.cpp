@@ -1,0 +1,304 @@
+// Tests of the DEM packing generator (reference/packing/dem.hpp, docs/packing.md): the
+// restitution the Tsuji damping implies, energy decay, settling, the Hertz static force,
+// determinism, thinning, the PACK.toml reader and `granrad pack`.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "reference/cli/cli.hpp"
+#include "reference/core/error.hpp"
+#include "reference/packing/dem.hpp"
+#include "reference/particles/particle_set.hpp"
+#include "verification/support/scene_text.hpp"
+
+namespace fs = std::filesystem;
+using namespace granrad::dem;
+
+namespace {
+
+// A soft material so that the tests run in seconds (the contact time scales as E^(-2/5)).
+PackSpec soft_spec(int count, double width, std::uint64_t seed = 7) {
+  PackSpec s;
+  s.lo = {0, 0, 0};
+  s.hi = {width, width, 0.2};
+  s.count = count;
+  s.radius = 0.005;
+  s.material = {2500, 5e6, 0.3, 0.5, 0.5};
+  s.seed = seed;
+  s.ke_threshold = 1e-6;
+  s.settle_steps = 500;
+  s.max_time = 5;
+  return s;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string packing_text(const Bed& bed) {
+  granrad::testing::TempDir d("granrad_dem");
+  write_packing_csv((d / "p.csv").string(), bed, "test");
+  write_contacts_csv((d / "c.csv").string(), bed);
+  return read(d / "p.csv") + read(d / "c.csv");
+}
+
+// Normal impact on the floor, gravity negligible: returns v_out / v_in.
+double wall_restitution(double e, int steps_per_contact, double v_in) {
+  PackSpec s = soft_spec(1, 0.05);
+  s.material.restitution = e;
+  s.material.friction = 0;
+  s.gravity = 1e-12;
+  DemSystem sys(s);
+  sys.set_particles({{0.025, 0.025, 0.0051}}, {{0, 0, -v_in}});
+  const double m = sys.mass();
+  const double Es = s.material.young / (2 * (1 - s.material.poisson * s.material.poisson));
+  sys.set_dt(hertz_contact_time(m, s.radius, Es, v_in) / steps_per_contact);
+  bool touched = false;
+  for (int n = 0; n < 100000; ++n) {
+    sys.step();
+    const double gap = sys.position(0)[2] - s.radius;
+    if (gap < 0) touched = true;
+    if (touched && gap > 0) return sys.velocity(0)[2] / v_in;
+  }
+  return -1;
+}
+
+}  // namespace
+
+TEST_CASE("Tsuji damping: alpha(e) inverts e(alpha); e = 1 needs no damping", "[dem]") {
+  CHECK(tsuji_alpha(1.0) == 0.0);
+  CHECK(tsuji_restitution(0.0) == Approx(1.0).margin(1e-6));
+  for (double e : {0.1, 0.3, 0.5, 0.7, 0.9}) CHECK(tsuji_restitution(tsuji_alpha(e)) == Approx(e).margin(1e-9));
+  // Monotone: more damping, less restitution.
+  CHECK(tsuji_restitution(0.5) > tsuji_restitution(1.0));
+}
+
+TEST_CASE("A sphere bouncing on a wall leaves with the restitution the damping implies", "[dem]") {
+  for (double e : {0.3, 0.5, 0.9}) {
+    const double e25 = wall_restitution(e, 25, 1.0), e50 = wall_restitution(e, 50, 1.0),
+                 e100 = wall_restitution(e, 100, 1.0), e200 = wall_restitution(e, 200, 1.0);
+    INFO("e " << e << ": 25 steps/contact " << e25 << ", 50: " << e50 << ", 100: " << e100 << ", 200: " << e200);
+    // Converges to e with the time step (first order: symplectic Euler, onset and release
+    // within one step); the error at the default 50 steps per contact is below 2 %.
+    CHECK(std::abs(e200 - e) < std::abs(e50 - e) + 1e-4);
+    CHECK(e200 == Approx(e).epsilon(0.005));
+    CHECK(e50 == Approx(e).epsilon(0.02));
+  }
+  // Velocity independent (the Tsuji form): same e at 0.1 and 3 m/s.
+  CHECK(wall_restitution(0.5, 100, 0.1) == Approx(wall_restitution(0.5, 100, 3.0)).epsilon(0.005));
+}
+
+TEST_CASE("Dropped under gravity, a sphere rebounds with e and comes to rest on Hertz's static overlap", "[dem]") {
+  PackSpec s = soft_spec(1, 0.05);
+  s.material.friction = 0.3;
+  s.ke_threshold = 1e-14;  // rest to round-off, so that the static force is Hertz's to 1e-4
+  s.settle_steps = 5000;   // longer than the period of the resting sphere's oscillation
+  DemSystem sys(s);
+  const double h = 0.1;
+  sys.set_particles({{0.025, 0.025, s.radius + h}}, {{0, 0, 0}});
+  double v_in = 0, v_out = 0;
+  bool touched = false;
+  for (int n = 0; n < 200000 && v_out == 0; ++n) {
+    const double vz = sys.velocity(0)[2];
+    sys.step();
+    const double gap = sys.position(0)[2] - s.radius;
+    if (gap < 0 && !touched) {
+      touched = true;
+      v_in = -vz;
+    }
+    if (touched && gap > 0) v_out = sys.velocity(0)[2];
+  }
+  CHECK(v_in == Approx(std::sqrt(2 * s.gravity * h)).epsilon(0.01));
+  CHECK(v_out / v_in == Approx(0.5).epsilon(0.03));  // gravity acts during the contact too
+
+  // Static: K delta^(3/2) = m g with K = (4/3) E* sqrt(R) (shared/spec/exact.md).
+  const Bed bed = settle(s);
+  REQUIRE(bed.contacts.size() == 1);
+  const Contact& c = bed.contacts[0];
+  CHECK(c.j == -5);
+  const double Es = s.material.young / (2 * (1 - s.material.poisson * s.material.poisson));
+  const double K = 4.0 / 3.0 * Es * std::sqrt(s.radius);
+  const double m = 2500 * 4.0 / 3.0 * M_PI * std::pow(s.radius, 3);
+  CHECK(c.overlap == Approx(std::pow(m * s.gravity / K, 2.0 / 3.0)).epsilon(1e-4));
+  CHECK(c.normal_force == Approx(m * s.gravity).epsilon(1e-4));
+}
+
+TEST_CASE("Two spheres stacked on the floor: pair and wall overlaps from Hertz", "[dem]") {
+  PackSpec s = soft_spec(1, 0.05);
+  s.settle_steps = 200;
+  DemSystem sys(s);
+  sys.set_particles({{0.025, 0.025, 0.0051}, {0.025, 0.025, 0.0155}}, {{0, 0, 0}, {0, 0, 0}});
+  const double m = sys.mass();
+  for (int n = 0, quiet = 0; n < 400000 && quiet < 5000; ++n) {
+    sys.step();
+    quiet = sys.kinetic_energy() < 1e-14 * m * s.gravity * s.radius ? quiet + 1 : 0;
+  }
+  const auto cs = sys.contacts();
+  REQUIRE(cs.size() == 2);
+  const double Es = s.material.young / (2 * (1 - s.material.poisson * s.material.poisson));
+  for (const auto& c : cs) {
+    const bool wall = c.j < 0;
+    const double K = 4.0 / 3.0 * Es * std::sqrt(wall ? s.radius : s.radius / 2);
+    const double F = (wall ? 2 : 1) * m * s.gravity;
+    CHECK(c.normal_force == Approx(F).epsilon(1e-4));
+    CHECK(c.overlap == Approx(std::pow(F / K, 2.0 / 3.0)).epsilon(1e-4));
+  }
+}
+
+namespace {
+// Largest step-to-step increase of kinetic + gravitational + elastic energy of a 40-sphere
+// frictional bed over 0.4 s, in units of N m g R; `drop` is the total decrease.
+double energy_ripple(int steps_per_contact, double& drop, double mu = 0.5) {
+  PackSpec s = soft_spec(40, 0.03);
+  s.material.friction = mu;
+  s.steps_per_contact = steps_per_contact;
+  DemSystem sys(s);
+  const double scale = double(sys.size()) * sys.mass() * s.gravity * s.radius;
+  double prev = sys.kinetic_energy() + sys.potential_energy();
+  const double E0 = prev;
+  double worst = 0;
+  while (sys.time() < 0.4) {
+    sys.step();
+    const double E = sys.kinetic_energy() + sys.potential_energy();
+    worst = std::max(worst, (E - prev) / scale);
+    prev = E;
+  }
+  drop = (E0 - prev) / scale;
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("Mechanical energy of a small bed decays monotonically, to round-off", "[dem]") {
+  // Kinetic + gravitational + Hertz elastic + tangential spring energy, every step. With the
+  // damping and the slip rule of dem.hpp (the spring is only ever shortened on slip) no step
+  // gains more than round-off (1e-12 N m g R), with and without friction, at 50 and 200
+  // steps per contact.
+  for (double mu : {0.5, 0.0})
+    for (int spc : {50, 200}) {
+      double drop = 0;
+      const double w = energy_ripple(spc, drop, mu);
+      INFO("mu " << mu << ", " << spc << " steps per contact: largest step-to-step increase " << w
+                 << " N m g R, total drop " << drop << " N m g R");
+      CHECK(drop > 1);
+      CHECK(w < 1e-12);
+    }
+}
+
+TEST_CASE("A bed of 150 spheres settles below the criterion inside the box", "[dem]") {
+  PackSpec s = soft_spec(150, 0.05);
+  const Bed bed = settle(s);
+  REQUIRE(bed.size() == 150);
+  CHECK(bed.settled);
+  CHECK(bed.ke_final < s.ke_threshold);
+  const BedStats st = bed_stats(s, bed);
+  INFO("t " << bed.time << " s, height " << st.height << ", porosity " << st.porosity << ", Z " << st.mean_coordination
+            << ", max overlap " << st.max_overlap);
+  CHECK(st.porosity > 0.3);
+  CHECK(st.porosity < 0.6);
+  CHECK(st.mean_coordination > 3);
+  CHECK(st.max_overlap < 0.05 * s.radius);  // soft test material (E = 5 MPa)
+  for (std::size_t p = 0; p < bed.size(); ++p) {
+    CHECK(bed.x[p] > s.lo[0]);
+    CHECK(bed.x[p] < s.hi[0]);
+    CHECK(bed.z[p] > 0);
+  }
+}
+
+TEST_CASE("Same seed, same files; another seed, another bed; periodic axes wrap", "[dem]") {
+  PackSpec s = soft_spec(30, 0.03, 3);
+  s.periodic = {true, false, false};
+  const std::string a = packing_text(settle(s)), b = packing_text(settle(s));
+  CHECK(a == b);
+  s.seed = 4;
+  CHECK(packing_text(settle(s)) != a);
+}
+
+TEST_CASE("Thinning keeps the requested count, is seeded, and renumbers contacts", "[dem]") {
+  PackSpec s = soft_spec(60, 0.03);
+  const Bed bed = settle(s);
+  const Bed t1 = thin(bed, 25, 11), t2 = thin(bed, 25, 11), t3 = thin(bed, 25, 12);
+  CHECK(t1.size() == 25);
+  CHECK(packing_text(t1) == packing_text(t2));
+  CHECK(packing_text(t1) != packing_text(t3));
+  for (const auto& c : t1.contacts) {
+    CHECK(c.i < 25);
+    CHECK(c.j < 25);
+  }
+  CHECK(thin(bed, 60, 1).size() == 60);
+  CHECK_THROWS_AS(thin(bed, 61, 1), granrad::SolverError);
+}
+
+namespace {
+const char* good_pack = R"(title = "test bed"
+count = 20
+radius = 0.005
+seed = 5
+thin_to = 12
+thin_seed = 2
+[box]
+min = [0, 0, 0]
+max = [0.03, 0.03, 0.1]
+periodic = "x"
+[material]
+density = 2500
+young = 5e6
+poisson = 0.3
+restitution = 0.5
+friction = 0.5
+[settle]
+kinetic_energy = 1e-6
+steps = 300
+max_time = 5
+)";
+}
+
+TEST_CASE("PACK.toml is read strictly", "[dem]") {
+  const PackSpec s = parse_pack_text(good_pack, "p.toml");
+  CHECK(s.count == 20);
+  CHECK(s.thin_to == 12);
+  CHECK(s.periodic[0]);
+  CHECK(!s.periodic[1]);
+  CHECK(s.settle_steps == 300);
+  auto fails = [](const std::string& text, const std::string& key) {
+    try {
+      parse_pack_text(text, "p.toml");
+    } catch (const granrad::InputError& e) {
+      INFO(e.what());
+      CHECK(e.key() == key);
+      return true;
+    }
+    return false;
+  };
+  std::string t = good_pack;
+  CHECK(fails(t + "colour = 1\n", "settle.colour"));
+  CHECK(fails(std::string(good_pack).replace(t.find("thin_to = 12"), 12, "thin_to = 21"), "thin_to"));
+  CHECK(fails(std::string(good_pack).replace(t.find("periodic = \"x\""), 14, "periodic = \"z\""), "box.periodic"));
+  CHECK(fails(std::string(good_pack).replace(t.find("restitution = 0.5"), 17, "restitution = 1.5"), "material.restitution"));
+  CHECK(fails(std::string(good_pack).replace(t.find("count = 20"), 10, "count = 0"), "count"));
+}
+
+TEST_CASE("granrad pack writes the packing and its contacts, readable as a packing CSV", "[dem]") {
+  granrad::testing::TempDir d("granrad_pack");
+  std::ofstream(d / "p.toml") << good_pack;
+  std::ostringstream out, err;
+  const int rc = granrad::granrad_main({"granrad", "pack", (d / "p.toml").string(), "--out", (d / "bed.csv").string()},
+                                       out, err);
+  INFO(err.str());
+  REQUIRE(rc == 0);
+  const auto rows = granrad::read_packing_csv((d / "bed.csv").string());
+  CHECK(rows.size() == 12);
+  const std::string contacts = read(d / "bed_contacts.csv");
+  CHECK(contacts.find("i,j,overlap_m,normal_force_N,wall") != std::string::npos);
+  // A failing run writes nothing.
+  std::ofstream(d / "bad.toml") << std::string(good_pack) + "extra = 1\n";
+  std::ostringstream o2, e2;
+  CHECK(granrad::granrad_main({"granrad", "pack", (d / "bad.toml").string(), "--out", (d / "bad.csv").string()}, o2,
+                              e2) == 1);
+  CHECK(!fs::exists(d / "bad.csv"));
+}

@@ -53,6 +53,7 @@ add_library(granrad_reference STATIC
   reference/particles/particle_set.cpp
   reference/particles/shell_conduction.cpp
   reference/particles/shell_registry.cpp
+  reference/contact/contact_network.cpp
   reference/coupling/sphere_box.cpp
   reference/coupling/particle_coupling.cpp
   reference/driver/problem.cpp
@@ -73,6 +74,7 @@ add_library(granrad_kernels STATIC
   kernels/register.cpp
   kernels/radiation/dom_sweep_omp.cpp
   kernels/particles/shell_conduction_omp.cpp
+  kernels/contact/contact_conduction_omp.cpp
 )
 add_library(granrad::kernels ALIAS granrad_kernels)
 target_link_libraries(granrad_kernels PUBLIC granrad::reference OpenMP::OpenMP_CXX)

@@ -132,7 +132,7 @@ int pack(const std::string& pack_file, const std::string& out_file, bool quiet, 
   c << "DEM packing: " << (spec.title.empty() ? pack_file : spec.title) << "\n"
     << bed.size() << " spheres of r = " << spec.radius << " m, seed " << spec.seed
     << (spec.thin_to > 0 ? ", thinned from " + std::to_string(spec.count) + " (thin_seed " + std::to_string(spec.thin_seed) + ")" : "")
-    << "\nsettled: t = " << bed.time << " s, " << bed.steps << " steps of " << bed.dt << " s, kinetic energy per particle "
+    << "\nsettled: t = " << bed.time << " s, " << bed.steps << " steps of " << bed.dt << " s, translational kinetic energy per particle "
     << bed.ke_final << " m g R\nheight " << st.height << " m, porosity " << st.porosity << ", mean coordination "
     << st.mean_coordination << "\nmade by granrad pack " << GRANRAD_VERSION << " (" << GRANRAD_GIT << ")";
   dem::write_packing_csv(dir.file(name).string(), bed, c.str());

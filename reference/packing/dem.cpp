@@ -421,6 +421,12 @@ double DemSystem::kinetic_energy() const {
   return e;
 }
 
+double DemSystem::translational_energy() const {
+  double e = 0;
+  for (std::size_t p = 0; p < x_.size(); ++p) e += 0.5 * mass_ * dot(v_[p], v_[p]);
+  return e;
+}
+
 std::vector<Contact> DemSystem::contacts() const {
   std::vector<Contact> out;
   const std::size_t N = x_.size();
@@ -467,12 +473,12 @@ Bed settle(const PackSpec& spec) {
   double ke = 0;
   while (true) {
     sys.step();
-    ke = sys.kinetic_energy() / double(sys.size()) / unit;
+    ke = sys.translational_energy() / double(sys.size()) / unit;
     quiet = sys.time() > t_fall && ke < spec.ke_threshold ? quiet + 1 : 0;
     if (quiet >= spec.settle_steps) break;
     if (sys.time() > spec.max_time) {
       std::ostringstream m;
-      m << "the bed did not come to rest within max_time = " << spec.max_time << " s (kinetic energy per particle "
+      m << "the bed did not come to rest within max_time = " << spec.max_time << " s (translational kinetic energy per particle "
         << ke << " m g R, criterion " << spec.ke_threshold << "); raise settle.max_time or lower the restitution";
       throw SolverError("dem", m.str());
     }

@@ -44,8 +44,9 @@ struct PackSpec {
   double radius = 0;                  // [m]
   DemMaterial material;
   std::uint64_t seed = 1;
-  // Rest criterion: mean kinetic energy (translation + rotation) per particle below
-  // ke_threshold * m g R for settle_steps consecutive steps.
+  // Rest criterion: mean translational kinetic energy per particle below ke_threshold * m g R
+  // for settle_steps consecutive steps (rotation is left out: spin about a contact normal
+  // meets no resistance in this model and does not move the bed).
   double ke_threshold = 1e-6;
   int settle_steps = 2000;
   double max_time = 20;               // [s] give up (error) after this simulated time
@@ -80,7 +81,7 @@ struct Bed {
   double time = 0;       // simulated time [s]
   long long steps = 0;
   double dt = 0;
-  double ke_final = 0;   // mean kinetic energy per particle / (m g R) at the end
+  double ke_final = 0;   // mean translational kinetic energy per particle / (m g R) at the end
   bool settled = false;
   std::size_t size() const { return r.size(); }
 };
@@ -102,6 +103,7 @@ class DemSystem {
   std::array<double, 3> position(std::size_t p) const { return {x_[p][0], x_[p][1], x_[p][2]}; }
   std::array<double, 3> velocity(std::size_t p) const { return {v_[p][0], v_[p][1], v_[p][2]}; }
   double kinetic_energy() const;    // translation + rotation [J]
+  double translational_energy() const;  // translation only [J] (the rest criterion)
   double potential_energy() const;  // gravity (from the floor) + Hertz elastic + tangential springs [J]
   std::vector<Contact> contacts() const;  // current contacts (elastic normal force)
   const PackSpec& spec() const { return spec_; }

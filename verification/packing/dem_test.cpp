@@ -302,3 +302,17 @@ TEST_CASE("granrad pack writes the packing and its contacts, readable as a packi
                               e2) == 1);
   CHECK(!fs::exists(d / "bad.csv"));
 }
+
+TEST_CASE("The De Beer packing spec is valid and its generated bed is a packing CSV inside the cube", "[dem]") {
+  const std::string dir = std::string(GRANRAD_SOURCE_DIR) + "/data/packings/";
+  const PackSpec s = load_pack_file(dir + "debeer_332.toml");
+  CHECK(s.count == 332);
+  const auto rows = granrad::read_packing_csv(dir + "debeer_332.csv");
+  REQUIRE(rows.size() == 332);
+  for (const auto& p : rows) {
+    CHECK(p.r == 0.03);
+    CHECK(p.z + p.r <= 0.42);
+    CHECK(p.x - p.r >= -1e-4);  // overlaps with the walls are ~1e-5 m
+    CHECK(p.x + p.r <= 0.42 + 1e-4);
+  }
+}

@@ -107,8 +107,10 @@ BoundarySpec read_boundary(const TomlTable& t, int side, const Box& domain) {
     return b;
   }
   b.kind = BoundaryKind::wall;
-  if (t.has("temperature") == t.has("temperature_profile"))
-    t.fail("", "give exactly one of 'temperature' [K] or 'temperature_profile' {axis, coefficients}");
+  if (!t.has("temperature") && !t.has("temperature_profile"))
+    t.fail("temperature", "missing (required): give 'temperature' [K] or a 'temperature_profile'");
+  if (t.has("temperature") && t.has("temperature_profile"))
+    t.fail("temperature_profile", "give only one of 'temperature' and 'temperature_profile'");
   if (t.has("temperature")) {
     b.temperature = require_nonnegative(t, "temperature", t.get_double("temperature"));
   } else {

@@ -88,7 +88,10 @@ TEST_CASE("wall temperature profiles: scene keys and errors", "[walls][scene]") 
       CHECK(std::string(e.what()).find(part) != std::string::npos);
     }
   };
-  expect(SceneText(t).set("boundaries.ymin", "temperature", "300.0"), "boundaries.ymin", "exactly one of");
+  expect(SceneText(t).set("boundaries.ymin", "temperature", "300.0"), "boundaries.ymin.temperature_profile",
+         "only one of");
+  expect(SceneText(t).erase("boundaries.ymin", "temperature_profile"), "boundaries.ymin.temperature",
+         "missing (required)");
   expect(SceneText(t).set("boundaries.ymin", "temperature_profile", "{ axis = \"y\", coefficients = [300.0] }"),
          "boundaries.ymin.temperature_profile.axis", "wall's plane");
   expect(SceneText(t).set("boundaries.ymin", "temperature_profile", "{ axis = \"x\", coefficients = [300.0, -1000.0] }"),

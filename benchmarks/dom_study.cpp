@@ -30,10 +30,14 @@
 #include <gsl/gsl_integration.h>
 
 #include "verification/support/exact.hpp"
+#include "verification/support/gauss_legendre.hpp"
 #include "verification/support/scenes.hpp"
 
 using namespace granrad;
 namespace fs = std::filesystem;
+
+using granrad::testing::Gauss;
+using granrad::testing::gauss_legendre;
 
 namespace {
 
@@ -92,33 +96,6 @@ std::ofstream open_csv(const fs::path& dir, const std::string& name) {
   return f;
 }
 
-// Gauss-Legendre nodes and weights on [-1, 1] (Newton on the Legendre recurrence).
-struct Gauss {
-  std::vector<double> x, w;
-};
-Gauss gauss_legendre(int n) {
-  Gauss g;
-  g.x.resize(n);
-  g.w.resize(n);
-  for (int i = 0; i < n; ++i) {
-    double z = std::cos(pi * (i + 0.75) / (n + 0.5)), dp = 0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = z;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (z * p1 - p0) / (z * z - 1);
-      const double dz = p1 / dp;
-      z -= dz;
-      if (std::abs(dz) < 1e-15) break;
-    }
-    g.x[i] = z;
-    g.w[i] = 2.0 / ((1 - z * z) * dp * dp);
-  }
-  return g;
-}
 // Integrate f over [a, b] with the rule g.
 double integrate(const Gauss& g, double a, double b, const std::function<double(double)>& f) {
   const double h = 0.5 * (b - a), m = 0.5 * (a + b);

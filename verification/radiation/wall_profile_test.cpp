@@ -7,6 +7,7 @@
 
 #include "reference/core/error.hpp"
 #include "reference/radiation/boundary.hpp"
+#include "verification/support/gauss_legendre.hpp"
 #include "verification/support/run.hpp"
 #include "verification/support/scene_text.hpp"
 #include "verification/support/scenes.hpp"
@@ -35,26 +36,10 @@ SceneText box_text() {
 }
 
 double exact_emitted(const std::vector<double>& c, double L, double width) {
-  // Gauss-Legendre 20 points on [-1, 1] via GSL-free Newton iteration on P_20.
+  const Gauss g = gauss_legendre(20);
+  const std::vector<double>& x = g.x;
+  const std::vector<double>& w = g.w;
   const int n = 20;
-  std::vector<double> x(n), w(n);
-  for (int i = 0; i < n; ++i) {
-    double z = std::cos(pi * (i + 0.75) / (n + 0.5)), dp = 0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = z;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (z * p1 - p0) / (z * z - 1);
-      const double dz = p1 / dp;
-      z -= dz;
-      if (std::abs(dz) < 1e-16) break;
-    }
-    x[i] = z;
-    w[i] = 2 / ((1 - z * z) * dp * dp);
-  }
   auto T = [&](double s) { return c[0] + c[1] * s + c[2] * s * s; };
   double sum = 0;
   const int panels = 64;

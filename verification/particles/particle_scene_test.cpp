@@ -24,6 +24,7 @@
 #include "reference/driver/problem.hpp"
 #include "reference/particles/particle_set.hpp"
 #include "reference/scene/scene.hpp"
+#include "verification/support/files.hpp"
 #include "verification/support/scene_text.hpp"
 
 using namespace granrad;
@@ -96,18 +97,17 @@ void expect_error(const SceneText& t, const std::string& key, std::initializer_l
 const std::string unused = "unknown or unused key";
 
 using testing::TempDir;
+using testing::CliResult;
+using testing::read_file;
+using testing::run_granrad;
+using testing::write_file;
 
-void write(const fs::path& file, const std::string& text) {
-  fs::create_directories(file.parent_path());
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-}
 
 // read_packing_csv of `text` must fail naming the file and each of `parts`.
 void expect_csv_error(const std::string& text, std::initializer_list<std::string> parts) {
   TempDir tmp;
   const fs::path file = tmp / "packing.csv";
-  write(file, text);
+  write_file(file, text);
   INFO("packing file:\n" << text);
   expect_input_error([&] { read_packing_csv(file.string()); }, file.string(), "", parts);
 }
@@ -142,7 +142,7 @@ TEST_CASE("packing csv: columns in any order, with T and id, comments and blank 
 
   // without the optional columns: T is NaN and id is -1
   TempDir tmp;
-  write(tmp / "p.csv", "x,y,z,r\n0.1,0.2,0.3,0.01\n1e-1, 2E-1 ,3.0e-1,1e-2\r\n");
+  write_file(tmp / "p.csv", "x,y,z,r\n0.1,0.2,0.3,0.01\n1e-1, 2E-1 ,3.0e-1,1e-2\r\n");
   const auto b = read_packing_csv((tmp / "p.csv").string());
   REQUIRE(b.size() == 2u);
   CHECK(std::isnan(b[0].T));
@@ -339,12 +339,12 @@ TEST_CASE("particle scene: every option is read", "[particles][scene]") {
 TEST_CASE("particle scene: a packing file relative to the scene file, with T and id columns", "[particles][scene]") {
   TempDir tmp;
   const std::string csv = "# comment\nid,x,y,z,r,T\n4,0.2,0.2,0.1,0.05,310.5\n9,0.6,0.3,0.12,0.04,420\n";
-  write(tmp / "scenes" / "packings" / "p.csv", csv);
-  write(tmp / "packings" / "q.csv", "x,y,z,r\n0.5,0.25,0.125,0.02\n");
+  write_file(tmp / "scenes" / "packings" / "p.csv", csv);
+  write_file(tmp / "packings" / "q.csv", "x,y,z,r\n0.5,0.25,0.125,0.02\n");
   // T in the file for every sphere: the set's temperature is not needed
   const SceneText t = valid().erase("[particles]", "spheres").erase("[particles]", "temperature").set(
       "[particles]", "packing", "\"packings/p.csv\"");
-  write(tmp / "scenes" / "scene.toml", t.str());
+  write_file(tmp / "scenes" / "scene.toml", t.str());
   const fs::path cwd = fs::current_path();
   fs::current_path(tmp / "packings");  // the scene's directory counts, not the working directory
   Scene s;
@@ -370,12 +370,12 @@ TEST_CASE("particle scene: a packing file relative to the scene file, with T and
   // "../" is resolved against the scene's directory too; without a T column the set's
   // temperature is required
   const SceneText u = valid().erase("[particles]", "spheres").set("[particles]", "packing", "\"../packings/q.csv\"");
-  write(tmp / "scenes" / "up.toml", u.str());
+  write_file(tmp / "scenes" / "up.toml", u.str());
   const Scene up = load_scene_file((tmp / "scenes" / "up.toml").string());
   CHECK(up.particles[0].packing == (tmp / "packings" / "q.csv").lexically_normal().string());
   REQUIRE(up.particles[0].spheres.size() == 1u);
   CHECK(up.particles[0].spheres[0].r == 0.02);
-  write(tmp / "scenes" / "noT.toml", SceneText(u).erase("[particles]", "temperature").str());
+  write_file(tmp / "scenes" / "noT.toml", SceneText(u).erase("[particles]", "temperature").str());
   expect_input_error([&] { load_scene_file((tmp / "scenes" / "noT.toml").string()); },
                      (tmp / "scenes" / "noT.toml").string(), "particles[0].temperature", {"missing (required)"});
 
@@ -404,7 +404,7 @@ TEST_CASE("particle scene: a packing file relative to the scene file, with T and
 
 TEST_CASE("particle scene errors: a packing error names the packing file", "[particles][scene][errors]") {
   TempDir tmp;
-  write(tmp / "bad.csv", "id,x,y,z,r\n1,0.2,0.2,0.1,0.05\n1,0.6,0.3,0.12,0.04\n");
+  write_file(tmp / "bad.csv", "id,x,y,z,r\n1,0.2,0.2,0.1,0.05\n1,0.6,0.3,0.12,0.04\n");
   const SceneText t = valid().erase("[particles]", "spheres").set("[particles]", "packing", "'" + (tmp / "bad.csv").string() + "'");
   INFO(t.str());
   expect_input_error([&] { parse(t); }, (tmp / "bad.csv").string(), "", {"row 2 (line 3)", "duplicate id 1"});
@@ -429,7 +429,7 @@ TEST_CASE("particle scene errors: particles outside the domain", "[particles][sc
   CHECK_NOTHROW(parse(valid().set("[particles]", "spheres", "[[0.05, 0.45, 0.2, 0.05]]")));
   // from a packing: the message names the packing file and the row
   TempDir tmp;
-  write(tmp / "p.csv", "x,y,z,r\n0.2,0.2,0.1,0.05\n# c\n0.5,0.25,0.125,0.01\n0.5,0.25,0.2,0.06\n");
+  write_file(tmp / "p.csv", "x,y,z,r\n0.2,0.2,0.1,0.05\n# c\n0.5,0.25,0.125,0.01\n0.5,0.25,0.2,0.06\n");
   const SceneText t = valid().erase("[particles]", "spheres").set("[particles]", "packing", "'" + (tmp / "p.csv").string() + "'");
   expect_input_error([&] { parse(t); }, (tmp / "p.csv").string(), "", {"row 3", "outside the domain along z", "r = 0.06"});
 }
@@ -560,7 +560,7 @@ TEST_CASE("particle scene errors: material", "[particles][scene][errors]") {
   expect_error(SceneText(moving).set("motion", "inlet_temperature", "600.0"), m + ".conductivity",
                {"at the inlet temperature 600 K"});
   TempDir tmp;
-  write(tmp / "p.csv", "x,y,z,r,T\n0.2,0.2,0.1,0.05,400\n0.6,0.3,0.12,0.04,700\n");
+  write_file(tmp / "p.csv", "x,y,z,r,T\n0.2,0.2,0.1,0.05,400\n0.6,0.3,0.12,0.04,700\n");
   expect_error(SceneText(moving)
                    .erase("[particles]", "spheres")
                    .set("[particles]", "packing", "'" + (tmp / "p.csv").string() + "'"),

@@ -22,6 +22,7 @@
 #include <unistd.h>
 
 #include "reference/cli/cli.hpp"
+#include "verification/support/files.hpp"
 #include "verification/support/scene_text.hpp"
 
 namespace fs = std::filesystem;
@@ -31,29 +32,12 @@ namespace {
 const std::string data_dir = GRANRAD_SOURCE_DIR "/verification/data";
 
 using granrad::testing::TempDir;
+using granrad::testing::CliResult;
+using granrad::testing::read_file;
+using granrad::testing::run_granrad;
+using granrad::testing::write_file;
 
-std::string read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + file.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-void write(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-}
 
-struct Result {
-  int status;
-  std::string out, err;
-};
-Result run_granrad(std::vector<std::string> args) {
-  args.insert(args.begin(), "granrad");
-  std::ostringstream out, err;
-  const int status = granrad::granrad_main(args, out, err);
-  return {status, out.str(), err.str()};
-}
 
 std::vector<std::string> entries(const fs::path& dir) {
   std::vector<std::string> names;
@@ -165,7 +149,7 @@ std::vector<std::string> split(const std::string& line) {
   return v;
 }
 Csv read_csv(const fs::path& file) {
-  std::istringstream in(read(file));
+  std::istringstream in(read_file(file));
   Csv c;
   std::getline(in, c.header);
   c.columns = split(c.header);
@@ -205,7 +189,7 @@ std::string heated_scene(const std::string& radiation_extra = "") {
 
 TEST_CASE("transient cli: a run writes summary.json, particles.csv, particles.vtk and snapshots", "[cli][particles]") {
   TempDir tmp;
-  write(tmp / "tiny.toml", heated_scene());
+  write_file(tmp / "tiny.toml", heated_scene());
   const fs::path out = tmp / "out";
   const auto r = run_granrad({"run", (tmp / "tiny.toml").string(), "--out", out.string()});
   INFO("stdout: " << r.out << "\nstderr: " << r.err);
@@ -227,7 +211,7 @@ TEST_CASE("transient cli: a run writes summary.json, particles.csv, particles.vt
   const double T0[4] = {300, 310, 320, 330};
   double sumT = 0, minT = 1e300, maxT = 0, Qrad = 0, Qconv = 0;
   for (std::size_t i = 0; i < 4; ++i) {
-    INFO("row " << i + 1 << ": " << read(out / "particles.csv"));
+    INFO("row " << i + 1 << ": " << read_file(out / "particles.csv"));
     REQUIRE(c.rows[i].size() == 13u);
     CHECK(c.str(i, "id") == ids[i]);
     CHECK(c.str(i, "set") == "wood");
@@ -252,7 +236,7 @@ TEST_CASE("transient cli: a run writes summary.json, particles.csv, particles.vt
   }
 
   // summary.json
-  const FlatJson j(read(out / "summary.json"));
+  const FlatJson j(read_file(out / "summary.json"));
   CHECK(j.raw("title") == "tiny transient");
   CHECK(j.num("time.dt_s") == 0.5);
   CHECK(j.num("time.steps") == 4);
@@ -296,7 +280,7 @@ TEST_CASE("transient cli: a run writes summary.json, particles.csv, particles.vt
   for (const char* block : {"time", "particles", "energy_run"}) CHECK_FALSE(j.keys(block).empty());
 
   // particles.vtk: legacy-VTK polydata, one vertex per particle
-  const std::string vtk = read(out / "particles.vtk");
+  const std::string vtk = read_file(out / "particles.vtk");
   CHECK(vtk.rfind("# vtk DataFile Version 3.0\n", 0) == 0);
   CHECK(contains(vtk, "DATASET POLYDATA\n"));
   CHECK(contains(vtk, "POINTS 4 double\n0.02 0.045 0.02\n0.05 0.03 0.015\n"));
@@ -308,7 +292,7 @@ TEST_CASE("transient cli: a run writes summary.json, particles.csv, particles.vt
   CHECK(contains(vtk, "SCALARS T_surface double 1\nLOOKUP_TABLE default\n" + c.str(0, "T_surface") + "\n"));
 
   // snapshots: the one at the end time is particles.csv; the one at 1 s is cooler
-  CHECK(read(out / "particles_t000002.000.csv") == read(out / "particles.csv"));
+  CHECK(read_file(out / "particles_t000002.000.csv") == read_file(out / "particles.csv"));
   const Csv s1 = read_csv(out / "particles_t000001.000.csv");
   CHECK(s1.header == csv_header);
   REQUIRE(s1.rows.size() == 4u);
@@ -324,7 +308,7 @@ TEST_CASE("transient cli: snapshots at output times between steps, check of a tr
   // 0.75 s lies inside the second step: the snapshot is taken at its end, t = 1 s
   std::string scene = heated_scene();
   scene.replace(scene.find("output_times = [1.0, 2.0]"), 25, "output_times = [0.75, 1.5]");
-  write(tmp / "s.toml", scene);
+  write_file(tmp / "s.toml", scene);
   const auto r = run_granrad({"run", (tmp / "s.toml").string(), "--out", (tmp / "out").string(), "-q"});
   INFO("stderr: " << r.err);
   REQUIRE(r.status == 0);
@@ -345,11 +329,11 @@ TEST_CASE("transient cli: energy_run closes the energy books", "[cli][particles]
   auto run = [&](const std::string& name, const std::string& extra) {
     std::string scene = heated_scene(extra);
     scene.replace(scene.find("dt = 0.5"), 8, "dt = 0.05");
-    write(tmp / (name + ".toml"), scene);
+    write_file(tmp / (name + ".toml"), scene);
     const auto r = run_granrad({"run", (tmp / (name + ".toml")).string(), "--out", (tmp / name).string(), "-q"});
     INFO(name << " stderr: " << r.err);
     REQUIRE(r.status == 0);
-    return FlatJson(read(tmp / name / "summary.json"));
+    return FlatJson(read_file(tmp / name / "summary.json"));
   };
   const FlatJson c = run("consistent", "eq18 = \"consistent\"\nlinearization = \"explicit\"\n");
   const double rad = c.num("energy_run.particles_radiation_J");
@@ -379,7 +363,7 @@ TEST_CASE("transient cli: a recycling bed keeps ids and counts passes", "[cli][p
                             "[convection]\nmodel = \"fixed\"\nh = 50.0\n"
                             "[gas]\ntemperature = 400.0\nconductivity = 0.026\nviscosity = 1.8e-5\ndensity = 1.2\n"
                             "heat_capacity = 1005.0\n";
-  write(tmp / "r.toml", scene);
+  write_file(tmp / "r.toml", scene);
   const auto r = run_granrad({"run", (tmp / "r.toml").string(), "--out", (tmp / "out").string(), "-q"});
   INFO("stderr: " << r.err);
   REQUIRE(r.status == 0);
@@ -408,7 +392,7 @@ TEST_CASE("transient cli: a recycling bed keeps ids and counts passes", "[cli][p
   CHECK(T3 + 0.5 < T0);
   CHECK(T0 < 400.0);
 
-  const FlatJson j(read(tmp / "out" / "summary.json"));
+  const FlatJson j(read_file(tmp / "out" / "summary.json"));
   CHECK(j.num("particles.count") == 4);
   CHECK(j.num("time.steps") == 32);
   CHECK(j.num("time.window_s") == Approx(5.0).epsilon(1e-12));  // one residence time 0.1 m / 0.02 m/s
@@ -438,7 +422,7 @@ TEST_CASE("transient cli: a diverging explicit coupling stops, names the particl
            "n_shell = 4\n" + wood + "[time]\ndt = " + dt + "\nend = " + end + "\noutput_times = [" + dt + "]\n"
            "[radiation]\nmodel = \"dom\"\nn_theta = 2\nn_phi = 1\nlinearization = \"" + linearization + "\"\n";
   };
-  write(tmp / "explicit.toml", scene("explicit", "20.0", "200.0"));
+  write_file(tmp / "explicit.toml", scene("explicit", "20.0", "200.0"));
   const fs::path out = tmp / "out";
   const auto r = run_granrad({"run", (tmp / "explicit.toml").string(), "--out", out.string()});
   INFO("stdout: " << r.out << "\nstderr: " << r.err);
@@ -456,7 +440,7 @@ TEST_CASE("transient cli: a diverging explicit coupling stops, names the particl
 
   // With a step well below the time constant the explicit coupling runs, and in 2 s the
   // particle reaches its radiative equilibrium (about 2213 K), below the wall's 3000 K.
-  write(tmp / "small.toml", scene("explicit", "0.005", "2.0"));
+  write_file(tmp / "small.toml", scene("explicit", "0.005", "2.0"));
   const auto small = run_granrad({"run", (tmp / "small.toml").string(), "--out", (tmp / "small").string(), "-q"});
   INFO("small-dt stderr: " << small.err);
   REQUIRE(small.status == 0);
@@ -467,7 +451,7 @@ TEST_CASE("transient cli: a diverging explicit coupling stops, names the particl
   CHECK(std::abs(c.num(0, "Q_rad")) < 1e-3);  // at equilibrium
   // The implicit linearisation does not stop at the large step (it stays positive; see
   // docs/scenes.md on its accuracy at steps far above the time constant).
-  write(tmp / "implicit.toml", scene("implicit", "20.0", "200.0"));
+  write_file(tmp / "implicit.toml", scene("implicit", "20.0", "200.0"));
   const auto imp = run_granrad({"run", (tmp / "implicit.toml").string(), "--out", (tmp / "implicit").string(), "-q"});
   INFO("implicit stderr: " << imp.err);
   CHECK(imp.status == 0);
@@ -476,7 +460,7 @@ TEST_CASE("transient cli: a diverging explicit coupling stops, names the particl
 
 TEST_CASE("transient cli: --kernels openmp writes the same particles.csv as the reference", "[cli][particles]") {
   TempDir tmp;
-  write(tmp / "tiny.toml", heated_scene("every = 2\neq18 = \"paper\"\n"));
+  write_file(tmp / "tiny.toml", heated_scene("every = 2\neq18 = \"paper\"\n"));
   const auto ref = run_granrad({"run", (tmp / "tiny.toml").string(), "--out", (tmp / "ref").string(), "-q"});
   INFO("stderr: " << ref.err);
   REQUIRE(ref.status == 0);
@@ -484,7 +468,7 @@ TEST_CASE("transient cli: --kernels openmp writes the same particles.csv as the 
       {"run", (tmp / "tiny.toml").string(), "--out", (tmp / "omp").string(), "-q", "--kernels", "openmp", "--threads", "2"});
   INFO("stderr: " << omp.err);
   REQUIRE(omp.status == 0);
-  const std::string a = read(tmp / "ref" / "particles.csv"), b = read(tmp / "omp" / "particles.csv");
+  const std::string a = read_file(tmp / "ref" / "particles.csv"), b = read_file(tmp / "omp" / "particles.csv");
   if (a != b) {
     // not byte-identical: then equal to 1e-12 relative in every number
     const Csv ca = read_csv(tmp / "ref" / "particles.csv"), cb = read_csv(tmp / "omp" / "particles.csv");
@@ -501,8 +485,8 @@ TEST_CASE("transient cli: --kernels openmp writes the same particles.csv as the 
         CHECK(std::abs(x - y) <= 1e-12 * std::abs(x));
       }
   }
-  CHECK(read(tmp / "ref" / "particles_t000001.000.csv") == read(tmp / "omp" / "particles_t000001.000.csv"));
-  const FlatJson jr(read(tmp / "ref" / "summary.json")), jo(read(tmp / "omp" / "summary.json"));
+  CHECK(read_file(tmp / "ref" / "particles_t000001.000.csv") == read_file(tmp / "omp" / "particles_t000001.000.csv"));
+  const FlatJson jr(read_file(tmp / "ref" / "summary.json")), jo(read_file(tmp / "omp" / "summary.json"));
   CHECK(jr.raw("radiation.backend") == "reference");
   CHECK(jo.raw("radiation.backend") == "openmp");
   CHECK(jo.num("radiation.threads") == 2);

@@ -17,6 +17,7 @@
 
 #include "reference/cli/cli.hpp"
 #include "reference/scene/embedded.hpp"
+#include "verification/support/files.hpp"
 #include "verification/support/scene_text.hpp"
 
 namespace fs = std::filesystem;
@@ -24,28 +25,12 @@ namespace fs = std::filesystem;
 namespace {
 
 using granrad::testing::TempDir;
+using granrad::testing::CliResult;
+using granrad::testing::read_file;
+using granrad::testing::run_granrad;
+using granrad::testing::write_file;
 
-std::string read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-void write(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-}
 
-struct Result {
-  int status;
-  std::string out, err;
-};
-Result run_granrad(std::vector<std::string> args) {
-  args.insert(args.begin(), "granrad");
-  std::ostringstream out, err;
-  const int status = granrad::granrad_main(args, out, err);
-  return {status, out.str(), err.str()};
-}
 
 // A tiny valid scene: 4 x 3 x 2 cells, black walls, a hot xmin wall, an absorbing medium.
 // `ymax` and `radiation` lines can be replaced to make variants.
@@ -90,7 +75,7 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 
 TEST_CASE("cli: a good run writes summary.json, cells.csv and cells.vtk", "[cli]") {
   TempDir tmp;
-  write(tmp / "tiny.toml", tiny_scene());
+  write_file(tmp / "tiny.toml", tiny_scene());
   const fs::path out = tmp / "out";
   const auto r = run_granrad({"run", (tmp / "tiny.toml").string(), "--out", out.string()});
   INFO("stderr: " << r.err);
@@ -102,7 +87,7 @@ TEST_CASE("cli: a good run writes summary.json, cells.csv and cells.vtk", "[cli]
   CHECK(entries(out) == std::vector<std::string>{"cells.csv", "cells.vtk", "summary.json"});
   CHECK(entries(tmp.path) == std::vector<std::string>{"out", "tiny.toml"});  // no staging directory left
 
-  const std::string json = read(out / "summary.json");
+  const std::string json = read_file(out / "summary.json");
   for (const char* key : {"walls", "xmin", "xmax", "ymin", "ymax", "zmin", "zmax", "area_m2", "q_in_W_m2", "q_net_W_m2",
                           "Q_net_W", "radiation", "directions", "iterations", "converged", "seconds", "energy_balance",
                           "residual_W", "relative"})
@@ -118,13 +103,13 @@ TEST_CASE("cli: a good run writes summary.json, cells.csv and cells.vtk", "[cli]
   CHECK(json_number(json, "xmax", "Q_net_W") > 0);
   CHECK(std::abs(json_number(json, "energy_balance", "relative")) < 1e-9);
 
-  const std::string csv = read(out / "cells.csv");
+  const std::string csv = read_file(out / "cells.csv");
   CHECK(csv.rfind("i,j,k,x,y,z,G", 0) == 0);
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 1 + 24);
   CHECK(contains(csv, "\n0,0,0,0.05,0.05,0.05,"));
   CHECK(contains(csv, "\n3,2,1,0.35,0.25,0.15,"));
 
-  const std::string vtk = read(out / "cells.vtk");
+  const std::string vtk = read_file(out / "cells.vtk");
   CHECK(vtk.rfind("# vtk DataFile", 0) == 0);
   CHECK(contains(vtk, "DIMENSIONS 5 4 3"));
   CHECK(contains(vtk, "CELL_DATA 24"));
@@ -133,21 +118,21 @@ TEST_CASE("cli: a good run writes summary.json, cells.csv and cells.vtk", "[cli]
 
 TEST_CASE("cli: --kernels openmp, --threads and --quiet", "[cli]") {
   TempDir tmp;
-  write(tmp / "tiny.toml", tiny_scene());
+  write_file(tmp / "tiny.toml", tiny_scene());
   const auto r = run_granrad({"run", (tmp / "tiny.toml").string(), "--out", (tmp / "omp").string(), "--kernels", "openmp",
                           "--threads", "2", "--quiet"});
   INFO("stderr: " << r.err);
   REQUIRE(r.status == 0);
   CHECK(r.out.empty());  // quiet
   CHECK(r.err.empty());
-  const std::string json = read(tmp / "omp" / "summary.json");
+  const std::string json = read_file(tmp / "omp" / "summary.json");
   CHECK(contains(json, "\"backend\": \"openmp\""));
   CHECK(json_number(json, "radiation", "threads") == 2.0);
   CHECK(contains(json, "\"converged\": true"));
 
   const auto ref = run_granrad({"run", (tmp / "tiny.toml").string(), "--out", (tmp / "ref").string(), "--quiet"});
   REQUIRE(ref.status == 0);
-  const std::string jr = read(tmp / "ref" / "summary.json");
+  const std::string jr = read_file(tmp / "ref" / "summary.json");
   CHECK(contains(jr, "\"backend\": \"reference\""));
   // both backends agree on the wall fluxes
   for (const char* side : {"xmin", "xmax", "ymax"})
@@ -161,7 +146,7 @@ TEST_CASE("cli: --kernels openmp, --threads and --quiet", "[cli]") {
 TEST_CASE("cli: a bad scene fails with the file and key and writes nothing", "[cli]") {
   TempDir tmp;
   std::string bad = tiny_scene("type = \"wall\"\ntemperature = 300.0\nemissivity = 1.5\n");
-  write(tmp / "bad.toml", bad);
+  write_file(tmp / "bad.toml", bad);
   const fs::path out = tmp / "out";
   const auto r = run_granrad({"run", (tmp / "bad.toml").string(), "--out", out.string()});
   CHECK(r.status == 1);
@@ -177,35 +162,35 @@ TEST_CASE("cli: a failing run leaves an existing output directory unchanged", "[
   TempDir tmp;
   const fs::path out = tmp / "out";
   fs::create_directories(out);
-  write(out / "summary.json", "previous results\n");
-  write(tmp / "bad.toml", tiny_scene() + "unknown_key = 1\n");  // in [radiation]
+  write_file(out / "summary.json", "previous results\n");
+  write_file(tmp / "bad.toml", tiny_scene() + "unknown_key = 1\n");  // in [radiation]
   const auto r = run_granrad({"run", (tmp / "bad.toml").string(), "--out", out.string()});
   CHECK(r.status == 1);
   CHECK(contains(r.err, "radiation.unknown_key"));
   CHECK(entries(out) == std::vector<std::string>{"summary.json"});
-  CHECK(read(out / "summary.json") == "previous results\n");
+  CHECK(read_file(out / "summary.json") == "previous results\n");
   CHECK(entries(tmp.path) == std::vector<std::string>{"bad.toml", "out"});
 
   // a good run then replaces the files it writes and leaves others alone
-  write(out / "notes.txt", "mine\n");
-  write(tmp / "good.toml", tiny_scene());
+  write_file(out / "notes.txt", "mine\n");
+  write_file(tmp / "good.toml", tiny_scene());
   REQUIRE(run_granrad({"run", (tmp / "good.toml").string(), "--out", out.string(), "-q"}).status == 0);
   CHECK(entries(out) == std::vector<std::string>{"cells.csv", "cells.vtk", "notes.txt", "summary.json"});
-  CHECK(read(out / "notes.txt") == "mine\n");
-  CHECK(contains(read(out / "summary.json"), "\"walls\""));
+  CHECK(read_file(out / "notes.txt") == "mine\n");
+  CHECK(contains(read_file(out / "summary.json"), "\"walls\""));
   CHECK(entries(tmp.path) == std::vector<std::string>{"bad.toml", "good.toml", "out"});
 
   // --out naming an existing file is an input error
-  write(tmp / "file", "x");
+  write_file(tmp / "file", "x");
   const auto f = run_granrad({"run", (tmp / "good.toml").string(), "--out", (tmp / "file").string()});
   CHECK(f.status == 1);
   CHECK(contains(f.err, "not a directory"));
-  CHECK(read(tmp / "file") == "x");
+  CHECK(read_file(tmp / "file") == "x");
 }
 
 TEST_CASE("cli: a run that does not converge fails and writes nothing", "[cli]") {
   TempDir tmp;
-  write(tmp / "slow.toml", tiny_scene("type = \"wall\"\ntemperature = 300.0\nemissivity = 0.5\n", "max_iterations = 1\n"));
+  write_file(tmp / "slow.toml", tiny_scene("type = \"wall\"\ntemperature = 300.0\nemissivity = 0.5\n", "max_iterations = 1\n"));
   const fs::path out = tmp / "out";
   const auto r = run_granrad({"run", (tmp / "slow.toml").string(), "--out", out.string()});
   CHECK(r.status == 1);
@@ -222,10 +207,10 @@ TEST_CASE("cli: a run that does not converge fails and writes nothing", "[cli]")
   CHECK_FALSE(fs::exists(out));
   CHECK(entries(tmp.path) == std::vector<std::string>{"slow.toml"});
   // with enough iterations the same scene converges
-  write(tmp / "ok.toml", tiny_scene("type = \"wall\"\ntemperature = 300.0\nemissivity = 0.5\n", "tolerance = 1e-6\n"));
+  write_file(tmp / "ok.toml", tiny_scene("type = \"wall\"\ntemperature = 300.0\nemissivity = 0.5\n", "tolerance = 1e-6\n"));
   const auto ok = run_granrad({"run", (tmp / "ok.toml").string(), "--out", out.string(), "-q"});
   CHECK(ok.status == 0);
-  const std::string json = read(out / "summary.json");
+  const std::string json = read_file(out / "summary.json");
   CHECK(contains(json, "\"converged\": true"));
   CHECK(json_number(json, "radiation", "iterations") > 1.0);
   // a good run creates missing parents, and "DIR/" names DIR
@@ -238,7 +223,7 @@ TEST_CASE("cli: a run that does not converge fails and writes nothing", "[cli]")
 
 TEST_CASE("cli: check validates without writing", "[cli]") {
   TempDir tmp;
-  write(tmp / "good.toml", tiny_scene());
+  write_file(tmp / "good.toml", tiny_scene());
   const auto g = run_granrad({"check", (tmp / "good.toml").string()});
   CHECK(g.status == 0);
   CHECK(contains(g.out, "valid scene"));
@@ -246,13 +231,13 @@ TEST_CASE("cli: check validates without writing", "[cli]") {
   CHECK(contains(g.out, "radiation dom"));
   CHECK(g.err.empty());
 
-  write(tmp / "bad.toml", tiny_scene() + "n_theta = 3\n");  // duplicate key: TOML syntax error
+  write_file(tmp / "bad.toml", tiny_scene() + "n_theta = 3\n");  // duplicate key: TOML syntax error
   const auto b = run_granrad({"check", (tmp / "bad.toml").string()});
   CHECK(b.status == 1);
   CHECK(contains(b.err, "bad.toml"));
   CHECK(contains(b.err, "TOML syntax error at line"));
 
-  write(tmp / "odd.toml", tiny_scene() + "tolerance = -1\n");
+  write_file(tmp / "odd.toml", tiny_scene() + "tolerance = -1\n");
   const auto o = run_granrad({"check", (tmp / "odd.toml").string()});
   CHECK(o.status == 1);
   CHECK(contains(o.err, "odd.toml: key 'radiation.tolerance': must be positive"));
@@ -273,7 +258,7 @@ TEST_CASE("cli: scene prints the embedded default scene", "[cli]") {
 
 TEST_CASE("cli: usage errors return 2", "[cli]") {
   TempDir tmp;
-  write(tmp / "good.toml", tiny_scene());
+  write_file(tmp / "good.toml", tiny_scene());
   const auto none = run_granrad({});
   CHECK(none.status == 2);
   CHECK_FALSE(none.err.empty());

@@ -61,13 +61,14 @@ add_library(granrad_reference STATIC
   reference/io/output_dir.cpp
   reference/io/writers.cpp
   reference/packing/dem.cpp
-
+  reference/packing/voronoi.cpp
 )
 add_library(granrad::reference ALIAS granrad_reference)
 target_include_directories(granrad_reference PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(granrad_reference PUBLIC GRANRAD_VERSION="${PROJECT_VERSION}"
                            PRIVATE GRANRAD_GIT="${GRANRAD_GIT}")
-target_link_libraries(granrad_reference PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus CLI11::CLI11)
+target_link_libraries(granrad_reference PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus CLI11::CLI11
+                      PRIVATE CGAL::CGAL)
 
 # ---- kernels: OpenMP twins of the hot loops, same formulas (headers in reference/) ----
 add_library(granrad_kernels STATIC
@@ -75,6 +76,7 @@ add_library(granrad_kernels STATIC
   kernels/radiation/dom_sweep_omp.cpp
   kernels/particles/shell_conduction_omp.cpp
   kernels/contact/contact_conduction_omp.cpp
+  kernels/packing/dem_omp.cpp
 )
 add_library(granrad::kernels ALIAS granrad_kernels)
 target_link_libraries(granrad_kernels PUBLIC granrad::reference OpenMP::OpenMP_CXX)

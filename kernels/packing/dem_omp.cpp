@@ -1,0 +1,1 @@
+#include "kernels/packing/dem_omp.hpp"

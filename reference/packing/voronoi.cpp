@@ -1,0 +1,1 @@
+#include "reference/packing/voronoi.hpp"

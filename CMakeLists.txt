@@ -54,6 +54,7 @@ add_library(granrad_reference STATIC
   reference/particles/shell_conduction.cpp
   reference/particles/shell_registry.cpp
   reference/contact/contact_network.cpp
+  reference/contact/neighbour_search.cpp
   reference/coupling/sphere_box.cpp
   reference/coupling/particle_coupling.cpp
   reference/driver/problem.cpp

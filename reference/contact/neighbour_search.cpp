@@ -1,0 +1,1 @@
+#include "reference/contact/neighbour_search.hpp"

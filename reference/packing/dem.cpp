@@ -43,14 +43,6 @@ int axis_of(const TomlTable& t, const std::string& key, const std::string& v) {
   return v[0] - 'x';
 }
 
-using V3 = std::array<double, 3>;
-inline V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline V3 cross(const V3& a, const V3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline V3 scale(const V3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-
 double e_star(const DemMaterial& m) { return m.young / (2 * (1 - m.poisson * m.poisson)); }
 
 }  // namespace
@@ -171,6 +163,12 @@ PackSpec parse_pack_text(const std::string& text, const std::string& source_name
     s.settle_steps = require_at_least(t, "steps", t.get_int("steps", s.settle_steps), 1);
     s.max_time = require_positive(t, "max_time", t.get_double("max_time", s.max_time));
     s.steps_per_contact = require_at_least(t, "steps_per_contact", t.get_int("steps_per_contact", s.steps_per_contact), 10);
+    s.backend = t.get_string("backend", s.backend);
+    require_choice(t, "backend", s.backend, {"reference", "openmp"});
+    if (t.has("threads")) {
+      if (s.backend != "openmp") t.fail("threads", "is used only with backend = \"openmp\"");
+      s.threads = require_at_least(t, "threads", t.get_int("threads"), 1);
+    }
     t.finish();
   }
   top.finish();
@@ -193,16 +191,22 @@ DemSystem::DemSystem(const PackSpec& spec) : spec_(spec) {
   mass_ = mat.density * 4.0 / 3.0 * pi * R * R * R;
   inertia_ = 0.4 * mass_ * R * R;
   const double Es = e_star(mat);
-  K_pp_ = 4.0 / 3.0 * Es * std::sqrt(R / 2);  // R* = R/2
-  K_pw_ = 4.0 / 3.0 * Es * std::sqrt(R);      // flat wall of the same material: R* = R
   alpha_ = tsuji_alpha(mat.restitution);
   const double le = std::log(mat.restitution);
   const double zeta = mat.restitution < 1 ? -le / std::sqrt(pi * pi + le * le) : 0.0;
-  const double dref_pp = 1e-3 * R / 2, dref_pw = 1e-3 * R;
-  kt_pp_ = 2.0 / 7.0 * 1.5 * K_pp_ * std::sqrt(dref_pp);
-  kt_pw_ = 2.0 / 7.0 * 1.5 * K_pw_ * std::sqrt(dref_pw);
-  gt_pp_ = 2 * zeta * std::sqrt(mass_ / 2 * kt_pp_);
-  gt_pw_ = 2 * zeta * std::sqrt(mass_ * kt_pw_);
+  // One contact type: R* and m* (pair: R/2, m/2; flat wall of the same material: R, m).
+  auto law = [&](double r_eff, double m_eff) {
+    ContactLaw c;
+    c.K = 4.0 / 3.0 * Es * std::sqrt(r_eff);
+    c.m_eff = m_eff;
+    c.kt = 2.0 / 7.0 * 1.5 * c.K * std::sqrt(1e-3 * r_eff);  // (2/7) dF_e/ddelta at delta_ref = 1e-3 R*
+    c.gt = 2 * zeta * std::sqrt(m_eff * c.kt);
+    c.alpha = alpha_;
+    c.mu = mat.friction;
+    return c;
+  };
+  pp_ = law(R / 2, mass_ / 2);
+  pw_ = law(R, mass_);
 
   // Lattice with seeded jitter: spacing 2.2 R (gap 0.2 R), jitter +-0.05 R per coordinate.
   Rng rng{spec.seed};
@@ -258,30 +262,16 @@ void DemSystem::min_image(V3& d) const {
     }
 }
 
-namespace {
+std::array<int, 3> DemSystem::Cells::cell_of(const V3& p) const {
+  std::array<int, 3> c{};
+  for (int a = 0; a < 3; ++a) c[a] = std::clamp(int(std::floor((p[a] - lo[a]) / h[a])), 0, n[a] - 1);
+  return c;
+}
 
-// The cell list: cells of edge >= 2R over the box (the up axis up to the highest sphere);
-// particles are listed per cell in index order, neighbour cells visited in increasing order.
-struct Cells {
-  std::array<int, 3> n{};
-  std::array<double, 3> lo{}, h{};
-  std::vector<int> start, items;
-  int index(const std::array<int, 3>& c) const { return (c[0] * n[1] + c[1]) * n[2] + c[2]; }
-  std::array<int, 3> cell_of(const V3& p) const {
-    std::array<int, 3> c{};
-    for (int a = 0; a < 3; ++a) c[a] = std::clamp(int(std::floor((p[a] - lo[a]) / h[a])), 0, n[a] - 1);
-    return c;
-  }
-};
-
-}  // namespace
-
-void DemSystem::step() {
+DemSystem::Cells DemSystem::build_cells() const {
   const std::size_t N = x_.size();
-  const double R = spec_.radius, dt = dt_;
-  const double mu = spec_.material.friction;
+  const double R = spec_.radius;
   const int up = spec_.up;
-  // Cell list.
   Cells cl;
   double top = spec_.hi[up];
   for (const auto& p : x_) top = std::max(top, p[up] + R);
@@ -297,107 +287,115 @@ void DemSystem::step() {
   for (std::size_t p = 0; p < N; ++p) cl.start[(cell[p] = cl.index(cl.cell_of(x_[p]))) + 1]++;
   for (int c = 0; c < ncell; ++c) cl.start[c + 1] += cl.start[c];
   cl.items.resize(N);
-  {
-    std::vector<int> fill(cl.start.begin(), cl.start.end() - 1);
-    for (std::size_t p = 0; p < N; ++p) cl.items[fill[cell[p]]++] = int(p);
-  }
+  std::vector<int> fill(cl.start.begin(), cl.start.end() - 1);
+  for (std::size_t p = 0; p < N; ++p) cl.items[fill[cell[p]]++] = int(p);
+  return cl;
+}
 
-  std::vector<V3> F(N, V3{}), T(N, V3{});
-  for (std::size_t p = 0; p < N; ++p) F[p][up] = -mass_ * spec_.gravity;
-  std::vector<Spring> next;
-  next.reserve(springs_.size() + 16);
-  const long long stride = (long long)N + 6;
-  auto old_spring = [this](long long key) -> V3 {
-    auto it = std::lower_bound(springs_.begin(), springs_.end(), key,
-                               [](const Spring& s, long long k) { return s.key < k; });
-    return it != springs_.end() && it->key == key ? it->xi : V3{};
-  };
-  // One contact: n from body "i" to sphere j; v_rel of j's contact point relative to i's;
-  // returns the force on j (the opposite acts on i) and stores the spring.
-  auto contact = [&](long long key, const V3& n, double delta, const V3& v_rel, double K, double m_eff, double kt,
-                     double gt) -> V3 {
-    const double ddot = -dot(v_rel, n);
-    const double s = std::sqrt(delta);
-    double Fn = K * delta * s + alpha_ * std::sqrt(m_eff * K) * std::sqrt(s) * ddot;
-    Fn = std::max(Fn, 0.0);
-    V3 vt = sub(v_rel, scale(n, dot(v_rel, n)));
-    V3 xi = old_spring(key);
-    xi = sub(xi, scale(n, dot(xi, n)));  // keep the spring in the current tangent plane
-    for (int a = 0; a < 3; ++a) xi[a] += vt[a] * dt;
-    V3 Ft;
-    for (int a = 0; a < 3; ++a) Ft[a] = -kt * xi[a] - gt * vt[a];
-    const double ft = std::sqrt(dot(Ft, Ft)), cap = mu * Fn;
-    if (ft > cap) {
-      // Slip: the total tangential force is capped at mu F_n, and the spring is shortened so
-      // that its own force does not exceed the cap (never lengthened: no energy is created).
-      Ft = ft > 0 ? scale(Ft, cap / ft) : V3{};
-      const double fs = kt * std::sqrt(dot(xi, xi));
-      if (fs > cap) xi = scale(xi, cap / fs);
-    }
-    next.push_back({key, xi});
-    V3 f;
-    for (int a = 0; a < 3; ++a) f[a] = Fn * n[a] + Ft[a];
-    return f;
-  };
-
-  for (std::size_t i = 0; i < N; ++i) {
-    // Walls.
-    for (int a = 0; a < 3; ++a) {
-      if (spec_.periodic[a]) continue;
-      for (int side = 0; side < 2; ++side) {
-        if (a == up && side == 1) continue;  // no ceiling
-        const double delta = side == 0 ? R - (x_[i][a] - spec_.lo[a]) : R - (spec_.hi[a] - x_[i][a]);
-        if (delta <= 0) continue;
-        V3 n{};
-        n[a] = side == 0 ? 1.0 : -1.0;  // from the wall into the sphere
-        const V3 vc = sub(v_[i], cross(w_[i], scale(n, R)));  // sphere's contact point
-        const int j = -(2 * a + side) - 1;
-        const V3 f = contact((long long)i * stride + (long long)N + (-j - 1), n, delta, vc, K_pw_, mass_, kt_pw_, gt_pw_);
-        for (int b = 0; b < 3; ++b) F[i][b] += f[b];
-        const V3 t = cross(scale(n, -R), f);
-        for (int b = 0; b < 3; ++b) T[i][b] += t[b];
-      }
-    }
-    // Pairs j > i in the neighbour cells.
-    const auto ci = cl.cell_of(x_[i]);
-    int nb[27], nn = 0;
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          std::array<int, 3> c{ci[0] + dx, ci[1] + dy, ci[2] + dz};
-          bool ok = true;
-          for (int a = 0; a < 3; ++a) {
-            if (spec_.periodic[a]) c[a] = (c[a] % cl.n[a] + cl.n[a]) % cl.n[a];
-            else if (c[a] < 0 || c[a] >= cl.n[a]) ok = false;
-          }
-          if (ok) nb[nn++] = cl.index(c);
+int DemSystem::neighbour_cells(const Cells& cl, const V3& p, int nb[27]) const {
+  const auto ci = cl.cell_of(p);
+  int nn = 0;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        std::array<int, 3> c{ci[0] + dx, ci[1] + dy, ci[2] + dz};
+        bool ok = true;
+        for (int a = 0; a < 3; ++a) {
+          if (spec_.periodic[a]) c[a] = (c[a] % cl.n[a] + cl.n[a]) % cl.n[a];
+          else if (c[a] < 0 || c[a] >= cl.n[a]) ok = false;
         }
-    std::sort(nb, nb + nn);
-    nn = int(std::unique(nb, nb + nn) - nb);
+        if (ok) nb[nn++] = cl.index(c);
+      }
+  std::sort(nb, nb + nn);
+  return int(std::unique(nb, nb + nn) - nb);  // a periodic axis of < 3 cells wraps onto itself
+}
+
+V3 DemSystem::gravity_force() const {
+  V3 g{};
+  g[spec_.up] = -mass_ * spec_.gravity;
+  return g;
+}
+
+V3 DemSystem::old_spring(long long key) const {
+  auto it = std::lower_bound(springs_.begin(), springs_.end(), key,
+                             [](const Spring& s, long long k) { return s.key < k; });
+  return it != springs_.end() && it->key == key ? it->xi : V3{};
+}
+
+bool DemSystem::wall_contact(std::size_t i, int w, V3& f, V3& t, Spring& s) const {
+  const int a = w / 2, side = w % 2;
+  if (spec_.periodic[a] || (a == spec_.up && side == 1)) return false;  // no wall; no ceiling
+  const double R = spec_.radius;
+  const double delta = side == 0 ? R - (x_[i][a] - spec_.lo[a]) : R - (spec_.hi[a] - x_[i][a]);
+  if (delta <= 0) return false;
+  V3 n{};
+  n[a] = side == 0 ? 1.0 : -1.0;  // from the wall into the sphere
+  const V3 vc = wall_contact_velocity(v_[i], w_[i], n, R);
+  const long long N = (long long)x_.size();
+  s.key = (long long)i * (N + 6) + N + w;
+  s.xi = old_spring(s.key);
+  f = contact_force(pw_, n, delta, vc, s.xi, dt_);
+  t = contact_torque(n, R, f);
+  return true;
+}
+
+bool DemSystem::pair_contact(std::size_t i, std::size_t j, V3& f, V3& t, Spring& s) const {
+  const double R = spec_.radius;
+  V3 d = sub(x_[j], x_[i]);
+  min_image(d);
+  const double dist = std::sqrt(dot(d, d));
+  const double delta = 2 * R - dist;
+  if (delta <= 0 || dist == 0) return false;
+  const V3 n = scale(d, 1.0 / dist);
+  const V3 vr = pair_relative_velocity(v_[i], v_[j], w_[i], w_[j], n, R);
+  s.key = (long long)i * ((long long)x_.size() + 6) + (long long)j;
+  s.xi = old_spring(s.key);
+  f = contact_force(pp_, n, delta, vr, s.xi, dt_);
+  t = contact_torque(n, R, f);
+  return true;
+}
+
+void DemSystem::compute_forces(std::vector<V3>& F, std::vector<V3>& T, std::vector<Spring>& next) {
+  const std::size_t N = x_.size();
+  const Cells cl = build_cells();
+  const V3 g = gravity_force();
+  for (std::size_t p = 0; p < N; ++p) F[p] = g;
+  next.reserve(springs_.size() + 16);
+  V3 f, t;
+  Spring s;
+  for (std::size_t i = 0; i < N; ++i) {
+    for (int w = 0; w < 6; ++w)
+      if (wall_contact(i, w, f, t, s)) {
+        for (int b = 0; b < 3; ++b) {
+          F[i][b] += f[b];
+          T[i][b] += t[b];
+        }
+        next.push_back(s);
+      }
+    int nb[27];
+    const int nn = neighbour_cells(cl, x_[i], nb);
     for (int k = 0; k < nn; ++k)
       for (int q = cl.start[nb[k]]; q < cl.start[nb[k] + 1]; ++q) {
         const std::size_t j = std::size_t(cl.items[q]);
-        if (j <= i) continue;
-        V3 d = sub(x_[j], x_[i]);
-        min_image(d);
-        const double dist = std::sqrt(dot(d, d));
-        const double delta = 2 * R - dist;
-        if (delta <= 0 || dist == 0) continue;
-        const V3 n = scale(d, 1.0 / dist);
-        V3 vr = sub(v_[j], v_[i]);
-        const V3 wsum{w_[i][0] + w_[j][0], w_[i][1] + w_[j][1], w_[i][2] + w_[j][2]};
-        vr = sub(vr, scale(cross(wsum, n), R));
-        const V3 f = contact((long long)i * stride + (long long)j, n, delta, vr, K_pp_, mass_ / 2, kt_pp_, gt_pp_);
-        const V3 t = cross(scale(n, -R), f);
+        if (j <= i || !pair_contact(i, j, f, t, s)) continue;
         for (int b = 0; b < 3; ++b) {
           F[j][b] += f[b];
           F[i][b] -= f[b];
           T[i][b] += t[b];
           T[j][b] += t[b];
         }
+        next.push_back(s);
       }
   }
   std::sort(next.begin(), next.end(), [](const Spring& a, const Spring& b) { return a.key < b.key; });
+}
+
+void DemSystem::step() {
+  const std::size_t N = x_.size();
+  const double dt = dt_;
+  std::vector<V3> F(N, V3{}), T(N, V3{});
+  std::vector<Spring> next;
+  compute_forces(F, T, next);
   springs_ = std::move(next);
   // Symplectic Euler.
   for (std::size_t p = 0; p < N; ++p)
@@ -437,14 +435,14 @@ std::vector<Contact> DemSystem::contacts() const {
       for (int side = 0; side < 2; ++side) {
         if (a == spec_.up && side == 1) continue;
         const double delta = side == 0 ? R - (x_[i][a] - spec_.lo[a]) : R - (spec_.hi[a] - x_[i][a]);
-        if (delta > 0) out.push_back({int(i), -(2 * a + side) - 1, delta, K_pw_ * delta * std::sqrt(delta)});
+        if (delta > 0) out.push_back({int(i), -(2 * a + side) - 1, delta, pw_.K * delta * std::sqrt(delta)});
       }
     }
     for (std::size_t j = i + 1; j < N; ++j) {  // O(N^2): called once at the end
       V3 d = sub(x_[j], x_[i]);
       min_image(d);
       const double delta = 2 * R - std::sqrt(dot(d, d));
-      if (delta > 0) out.push_back({int(i), int(j), delta, K_pp_ * delta * std::sqrt(delta)});
+      if (delta > 0) out.push_back({int(i), int(j), delta, pp_.K * delta * std::sqrt(delta)});
     }
   }
   return out;
@@ -457,13 +455,20 @@ double DemSystem::potential_energy() const {
   const long long N = (long long)x_.size();
   for (const auto& s : springs_) {
     const bool wall = s.key % (N + 6) >= N;
-    e += 0.5 * (wall ? kt_pw_ : kt_pp_) * dot(s.xi, s.xi);
+    e += 0.5 * (wall ? pw_.kt : pp_.kt) * dot(s.xi, s.xi);
   }
   return e;
 }
 
-Bed settle(const PackSpec& spec) {
+[[gnu::weak]] Bed settle(const PackSpec& spec) {
+  if (spec.backend != "reference")
+    throw InputError(spec.source, "settle.backend",
+                     "backend \"" + spec.backend + "\" is not linked into this program (it needs granrad::kernels)");
   DemSystem sys(spec);
+  return settle(spec, sys);
+}
+
+Bed settle(const PackSpec& spec, DemSystem& sys) {
   const double R = spec.radius;
   const double unit = sys.mass() * spec.gravity * R;
   double top = 0;
@@ -593,6 +598,26 @@ BedStats bed_stats(const PackSpec& spec, const Bed& bed) {
   if (!bed.contacts.empty()) s.mean_overlap = sum / double(bed.contacts.size());
   if (bed.size()) s.mean_coordination = 2.0 * double(s.pair_contacts) / double(bed.size());
   return s;
+}
+
+double slab_porosity(const PackSpec& spec, const Bed& bed, double lo, double hi) {
+  const int up = spec.up;
+  double area = 1;
+  for (int a = 0; a < 3; ++a)
+    if (a != up) area *= spec.hi[a] - spec.lo[a];
+  // Volume of a sphere of radius r below the plane at height h above its lowest point
+  // (0 <= h <= 2r): the cap pi h^2 (3 r - h) / 3.
+  auto below = [](double r, double h) {
+    h = std::clamp(h, 0.0, 2 * r);
+    return pi * h * h * (3 * r - h) / 3;
+  };
+  double vol = 0;
+  for (std::size_t p = 0; p < bed.size(); ++p) {
+    const double x[3] = {bed.x[p], bed.y[p], bed.z[p]};
+    const double r = bed.r[p], bottom = x[up] - r;
+    vol += below(r, hi - bottom) - below(r, lo - bottom);
+  }
+  return 1 - vol / (area * (hi - lo));
 }
 
 }  // namespace granrad::dem

@@ -2,7 +2,9 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <cstdio>
 #include <memory>
 #include <iomanip>
@@ -15,7 +17,12 @@
 #include "reference/driver/transient.hpp"
 #include "reference/io/output_dir.hpp"
 #include "reference/io/writers.hpp"
+#include "reference/contact/neighbour_search.hpp"
+#include "reference/coupling/sphere_box.hpp"
+#include "reference/io/json.hpp"
 #include "reference/packing/dem.hpp"
+#include "reference/packing/voronoi.hpp"
+#include "reference/particles/particle_set.hpp"
 #include "reference/scene/embedded.hpp"
 
 namespace granrad {
@@ -149,6 +156,221 @@ int pack(const std::string& pack_file, const std::string& out_file, bool quiet, 
   return 0;
 }
 
+
+// Six comma-separated finite numbers "xmin,ymin,zmin,xmax,ymax,zmax" with min < max per axis.
+Box parse_box_option(const std::string& text, const std::string& option) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    char* end = nullptr;
+    const double d = std::strtod(item.c_str(), &end);
+    if (item.empty() || end == item.c_str() || *end != '\0' || !std::isfinite(d))
+      throw InputError("command line", option, "'" + item + "' is not a finite number (want xmin,ymin,zmin,xmax,ymax,zmax)");
+    v.push_back(d);
+  }
+  if (v.size() != 6) throw InputError("command line", option, "needs 6 numbers xmin,ymin,zmin,xmax,ymax,zmax");
+  Box b;
+  for (int a = 0; a < 3; ++a) {
+    b.lo[a] = v[std::size_t(a)];
+    b.hi[a] = v[std::size_t(a) + 3];
+    if (!(b.lo[a] < b.hi[a])) throw InputError("command line", option, std::string("min >= max along ") + char('x' + a));
+  }
+  return b;
+}
+
+struct StatsOptions {
+  std::string packing, box, periodic, region, out, per_particle;
+  double gap = 0;
+  bool quiet = false;
+};
+
+// `granrad stats PACKING.csv --box ...`: power-cell (radical Voronoi) statistics, porosity and
+// coordination of a packing (docs/packing_stats.md). Nothing is written unless everything succeeded.
+int stats(const StatsOptions& o, std::ostream& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Box box = parse_box_option(o.box, "--box");
+  const Box region = o.region.empty() ? box : parse_box_option(o.region, "--region");
+  if (!(o.gap >= 0.0) || !std::isfinite(o.gap)) throw InputError("command line", "--gap", "must be a finite number >= 0");
+  packing::StatsBox sb;
+  sb.lo = box.lo;
+  sb.hi = box.hi;
+  for (char ch : o.periodic) {
+    if (ch < 'x' || ch > 'z') throw InputError("command line", "--periodic", "axes are letters from x, y, z (e.g. x or xy)");
+    sb.periodic[std::size_t(ch - 'x')] = true;
+  }
+  const std::vector<SphereRecord> rec = read_packing_csv(o.packing);
+  const std::size_t n = rec.size();
+  std::vector<double> x(n), y(n), z(n), r(n);
+  double rmax = 0.0;
+  for (std::size_t p = 0; p < n; ++p) {
+    x[p] = rec[p].x;
+    y[p] = rec[p].y;
+    z[p] = rec[p].z;
+    r[p] = rec[p].r;
+    rmax = std::max(rmax, r[p]);
+    double* c[3] = {&x[p], &y[p], &z[p]};
+    for (int a = 0; a < 3; ++a)
+      if (sb.periodic[std::size_t(a)]) {  // wrap into [lo, hi)
+        const double L = box.hi[a] - box.lo[a];
+        *c[a] = box.lo[a] + std::fmod(*c[a] - box.lo[a], L);
+        if (*c[a] < box.lo[a]) *c[a] += L;
+        if (*c[a] >= box.hi[a]) *c[a] = box.lo[a];
+      } else if (*c[a] < box.lo[a] || *c[a] > box.hi[a])
+        throw InputError(o.packing, "", "row " + std::to_string(rec[p].row) +
+                                            ": sphere centre outside the box (--box) along " + char('x' + a));
+  }
+  for (int a = 0; a < 3; ++a)
+    if (sb.periodic[std::size_t(a)] && box.hi[a] - box.lo[a] < 4.0 * rmax)
+      throw InputError("command line", "--periodic", std::string("box shorter than two diameters along ") + char('x' + a));
+  const packing::PowerCells cells = packing::power_cells(n, x.data(), y.data(), z.data(), r.data(), sb);
+  const double t_cells = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Contacts (overlap > -gap) over the spheres and their images along periodic axes (originals
+  // first); plane walls on the non-periodic sides of the box. A contact with an image counts for
+  // the original end only; each such physical contact appears twice (once from each end).
+  std::vector<std::array<double, 3>> shifts{{0, 0, 0}};
+  for (int a = 0; a < 3; ++a) {
+    if (!sb.periodic[std::size_t(a)]) continue;
+    const std::size_t m = shifts.size();
+    for (std::size_t k = 0; k < m; ++k)
+      for (int sgn : {-1, 1}) {
+        auto t = shifts[k];
+        t[std::size_t(a)] = sgn * (box.hi[a] - box.lo[a]);
+        shifts.push_back(t);
+      }
+  }
+  std::vector<double> ex, ey, ez, er;
+  for (const auto& s : shifts)
+    for (std::size_t p = 0; p < n; ++p) {
+      ex.push_back(x[p] + s[0]);
+      ey.push_back(y[p] + s[1]);
+      ez.push_back(z[p] + s[2]);
+      er.push_back(r[p]);
+    }
+  std::vector<PlaneWall> walls;
+  for (int a = 0; a < 3; ++a)
+    if (!sb.periodic[std::size_t(a)]) {
+      walls.push_back({a, box.lo[a], +1});
+      walls.push_back({a, box.hi[a], -1});
+    }
+  ContactSearch cs;
+  cs.gap_tolerance = o.gap;
+  const ContactList cl = find_contacts_fast(ex.size(), ex.data(), ey.data(), ez.data(), er.data(), walls, cs);
+  std::vector<int> contacts(n, 0), wall_contacts(n, 0);
+  for (std::size_t c = 0; c < cl.size(); ++c) {
+    const std::size_t i = std::size_t(cl.i[c]);
+    if (i >= n) continue;  // between images
+    if (cl.j[c] < 0) {
+      ++wall_contacts[i];
+      continue;
+    }
+    const std::size_t j = std::size_t(cl.j[c]);
+    ++contacts[i];
+    if (j < n) ++contacts[j];
+  }
+  // Region: the particles whose centres lie in it; its porosity from the exact sphere-box
+  // overlaps (images included along periodic axes; overlap lenses counted twice, see docs).
+  std::vector<char> in_region(n, 0);
+  double solid = 0.0;
+  std::size_t n_region = 0, sum_contacts = 0, sum_wall = 0;
+  for (std::size_t p = 0; p < n; ++p) {
+    for (const auto& s : shifts) solid += sphere_box_volume({x[p] + s[0], y[p] + s[1], z[p] + s[2]}, r[p], region);
+    in_region[p] = region.contains({x[p], y[p], z[p]});
+    if (!in_region[p]) continue;
+    ++n_region;
+    sum_contacts += std::size_t(contacts[p]);
+    sum_wall += std::size_t(wall_contacts[p]);
+  }
+  double v_region = 1.0;
+  for (int a = 0; a < 3; ++a) v_region *= region.hi[a] - region.lo[a];
+  const double porosity_region = 1.0 - solid / v_region;
+  std::vector<char> sel(n);
+  for (std::size_t p = 0; p < n; ++p) sel[p] = in_region[p] && !cells.hidden[p];
+  const packing::Summary lp = packing::summarize(cells.local_porosity, sel);
+  const packing::Summary cv = packing::summarize(cells.cell_volume, sel);
+  std::vector<double> fv(cells.faces.begin(), cells.faces.end());
+  const packing::Summary fs = packing::summarize(fv, sel);
+  const double coordination = n_region > 0 ? double(sum_contacts) / double(n_region) : 0.0;
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Outputs, staged (one staging directory per target directory), moved into place at the end.
+  std::vector<std::unique_ptr<OutputDir>> dirs;
+  auto stage = [&](const std::string& file, const std::string& option) {
+    const std::filesystem::path target = std::filesystem::absolute(file);
+    if (target.filename().empty()) throw InputError(file, option, "must name a file");
+    dirs.push_back(std::make_unique<OutputDir>(target.parent_path()));
+    return dirs.back()->file(target.filename().string());
+  };
+  if (!o.out.empty()) {
+    std::ofstream f(stage(o.out, "--out"));
+    JsonWriter j(f);
+    j.begin_object();
+    j.value("packing", o.packing);
+    j.value("version", std::string(GRANRAD_VERSION) + " (" + GRANRAD_GIT + ")");
+    j.begin_object("box");
+    j.value("xmin", box.lo[0]); j.value("ymin", box.lo[1]); j.value("zmin", box.lo[2]);
+    j.value("xmax", box.hi[0]); j.value("ymax", box.hi[1]); j.value("zmax", box.hi[2]);
+    j.value("periodic", o.periodic);
+    j.end_object();
+    j.begin_object("region");
+    j.value("xmin", region.lo[0]); j.value("ymin", region.lo[1]); j.value("zmin", region.lo[2]);
+    j.value("xmax", region.hi[0]); j.value("ymax", region.hi[1]); j.value("zmax", region.hi[2]);
+    j.end_object();
+    j.value("gap_m", o.gap);
+    j.value("N", n);
+    j.value("N_region", n_region);
+    j.value("porosity_region", porosity_region);
+    j.value("porosity_box_power_cells", cells.porosity);
+    j.value("mean_coordination", coordination);
+    j.value("pair_contacts_per_particle_sum", sum_contacts);
+    j.value("wall_contacts", sum_wall);
+    auto summary = [&](const std::string& key, const packing::Summary& s) {
+      j.begin_object(key);
+      j.value("count", s.count); j.value("mean", s.mean); j.value("std", s.std); j.value("min", s.min); j.value("max", s.max);
+      j.end_object();
+    };
+    summary("local_porosity", lp);
+    summary("cell_volume_m3", cv);
+    summary("faces", fs);
+    j.value("hidden", cells.n_hidden);
+    j.value("cell_volume_sum_error", cells.volume_error);
+    j.value("seconds_power_cells", t_cells);
+    j.value("seconds_total", secs);
+    j.end_object();
+    if (!f) throw InputError(o.out, "--out", "cannot write");
+  }
+  if (!o.per_particle.empty()) {
+    std::ofstream f(stage(o.per_particle, "--per-particle"));
+    f << "id,x,y,z,r,cell_volume_m3,solid_volume_m3,local_porosity,faces,wall_faces,contacts,wall_contacts,in_region\n";
+    char b[400];
+    for (std::size_t p = 0; p < n; ++p) {
+      std::snprintf(b, sizeof b, "%lld,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%d,%d,%d,%d,%d\n",
+                    rec[p].id >= 0 ? rec[p].id : (long long)p, x[p], y[p], z[p], r[p], cells.cell_volume[p],
+                    cells.solid_volume[p], cells.local_porosity[p], cells.faces[p], cells.wall_faces[p], contacts[p],
+                    wall_contacts[p], int(in_region[p]));
+      f << b;
+    }
+    if (!f) throw InputError(o.per_particle, "--per-particle", "cannot write");
+  }
+  for (auto& d : dirs) d->commit();
+  if (!o.quiet) {
+    char b[600];
+    std::snprintf(b, sizeof b,
+                  "granrad stats: %s: N = %zu (%zu in the region), box %s%s\n"
+                  "  porosity of the region %.6f (power cells, whole box: %.6f)\n"
+                  "  mean coordination %.4f (contacts: overlap > -gap, gap = %g m; %zu wall contacts)\n"
+                  "  local porosity mean %.6f std %.6f min %.6f max %.6f; faces mean %.3f; %zu hidden\n"
+                  "  cell volumes sum to the box within %.2e; %.3f s (power cells %.3f s)\n",
+                  o.packing.c_str(), n, n_region, o.box.c_str(), o.periodic.empty() ? "" : (", periodic " + o.periodic).c_str(),
+                  porosity_region, cells.porosity, coordination, o.gap, sum_wall, lp.mean, lp.std, lp.min, lp.max, fs.mean,
+                  cells.n_hidden, cells.volume_error, secs, t_cells);
+    out << b;
+    for (auto& d : dirs) out << "  wrote into " << d->target().string() << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int granrad_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -174,12 +396,22 @@ int granrad_main(const std::vector<std::string>& args, std::ostream& out, std::o
   pack_cmd->add_option("pack", pack_file, "packing spec (TOML)")->required()->check(CLI::ExistingFile);
   pack_cmd->add_option("--out", pack_out, "packing CSV to write (contacts go to <stem>_contacts.csv beside it)")->required();
   pack_cmd->add_flag("--quiet,-q", quiet, "print nothing on success");
+  StatsOptions so;
+  auto* stats_cmd = app.add_subcommand("stats", "power-cell statistics, porosity and coordination of a packing CSV (docs/packing_stats.md)");
+  stats_cmd->add_option("packing", so.packing, "packing CSV (x, y, z, r [, id, T])")->required()->check(CLI::ExistingFile);
+  stats_cmd->add_option("--box", so.box, "box xmin,ymin,zmin,xmax,ymax,zmax [m]")->required();
+  stats_cmd->add_option("--periodic", so.periodic, "periodic axes as letters (x, xy, ...)");
+  stats_cmd->add_option("--region", so.region, "region xmin,ymin,zmin,xmax,ymax,zmax [m] (default: the box)");
+  stats_cmd->add_option("--gap", so.gap, "contact criterion overlap > -gap [m] (default 0)");
+  stats_cmd->add_option("--out", so.out, "write the statistics as JSON to this file");
+  stats_cmd->add_option("--per-particle", so.per_particle, "write per-particle values as CSV to this file");
+  stats_cmd->add_flag("--quiet,-q", so.quiet, "print nothing on success");
 
   std::vector<std::string> rev(args.rbegin(), args.rend());
   if (!rev.empty()) rev.pop_back();  // program name
   if (!rev.empty() && !rev.back().empty() && rev.back()[0] != '-' && rev.back() != "run" && rev.back() != "check" &&
-      rev.back() != "scene" && rev.back() != "pack") {
-    err << "granrad: unknown subcommand '" << rev.back() << "'; valid: run, check, scene, pack (see granrad --help)\n";
+      rev.back() != "scene" && rev.back() != "pack" && rev.back() != "stats") {
+    err << "granrad: unknown subcommand '" << rev.back() << "'; valid: run, check, scene, pack, stats (see granrad --help)\n";
     return 2;
   }
   try {
@@ -207,6 +439,7 @@ int granrad_main(const std::vector<std::string>& args, std::ostream& out, std::o
       return 0;
     }
     if (*pack_cmd) return pack(pack_file, pack_out, quiet, out);
+    if (*stats_cmd) return stats(so, out);
     if (*scene_cmd) {
       out << default_scene_text();
       return 0;

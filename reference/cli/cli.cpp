@@ -7,6 +7,7 @@
 #include <fstream>
 #include <cstdio>
 #include <memory>
+#include <numbers>
 #include <iomanip>
 #include <sstream>
 #include <unistd.h>
@@ -270,9 +271,41 @@ int stats(const StatsOptions& o, std::ostream& out) {
     if (j < n) ++contacts[j];
   }
   // Region: the particles whose centres lie in it; its porosity from the exact sphere-box
-  // overlaps (images included along periodic axes; overlap lenses counted twice, see docs).
+  // overlaps (images included along periodic axes), minus the lens of every overlapping pair
+  // whose contact-circle centre (wrapped along periodic axes) lies in the region (half-open),
+  // which the sphere-box sum counts twice (docs/packing_stats.md).
+  double lens = 0.0;
+  for (std::size_t c = 0; c < cl.size(); ++c) {
+    const std::size_t i = std::size_t(cl.i[c]);
+    if (i >= n || cl.j[c] < 0 || !(cl.delta[c] > 0.0)) continue;
+    const std::size_t j = std::size_t(cl.j[c]);
+    if (j >= n && i > j % n) continue;  // the same physical contact seen from the other end
+    const double dx = ex[j] - ex[i], dy = ey[j] - ey[i], dz = ez[j] - ez[i];
+    const double d = std::sqrt(dx * dx + dy * dy + dz * dz), r1 = er[i], r2 = er[j];
+    double v;
+    if (d <= std::abs(r1 - r2)) {  // one inside the other: the smaller sphere
+      const double rs = std::min(r1, r2);
+      v = 4.0 / 3.0 * std::numbers::pi * rs * rs * rs;
+    } else {  // two caps (lens of two spheres, e.g. MathWorld "Sphere-Sphere Intersection")
+      const double t = r1 + r2 - d;
+      v = std::numbers::pi * t * t * (d * d + 2 * d * r2 - 3 * r2 * r2 + 2 * d * r1 + 6 * r1 * r2 - 3 * r1 * r1) / (12 * d);
+    }
+    const double h1 = d > 0.0 ? (d * d + r1 * r1 - r2 * r2) / (2 * d * d) : 0.0;  // circle centre, fraction of d
+    double cc[3] = {ex[i] + h1 * dx, ey[i] + h1 * dy, ez[i] + h1 * dz};
+    bool inside = true;
+    for (int a = 0; a < 3; ++a) {
+      if (sb.periodic[std::size_t(a)]) {  // wrap into [lo, hi)
+        const double L = box.hi[a] - box.lo[a];
+        cc[a] = box.lo[a] + std::fmod(cc[a] - box.lo[a], L);
+        if (cc[a] < box.lo[a]) cc[a] += L;
+        if (cc[a] >= box.hi[a]) cc[a] = box.lo[a];  // lo - tiny + L rounds to hi
+      }
+      inside = inside && cc[a] >= region.lo[a] && cc[a] < region.hi[a];
+    }
+    if (inside) lens += v;
+  }
   std::vector<char> in_region(n, 0);
-  double solid = 0.0;
+  double solid = -lens;
   std::size_t n_region = 0, sum_contacts = 0, sum_wall = 0;
   for (std::size_t p = 0; p < n; ++p) {
     for (const auto& s : shifts) solid += sphere_box_volume({x[p] + s[0], y[p] + s[1], z[p] + s[2]}, r[p], region);
@@ -322,6 +355,7 @@ int stats(const StatsOptions& o, std::ostream& out) {
     j.value("N_region", n_region);
     j.value("porosity_region", porosity_region);
     j.value("porosity_box_power_cells", cells.porosity);
+    j.value("overlap_lens_volume_m3", lens);
     j.value("mean_coordination", coordination);
     j.value("pair_contacts_per_particle_sum", sum_contacts);
     j.value("wall_contacts", sum_wall);

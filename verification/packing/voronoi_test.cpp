@@ -426,3 +426,26 @@ TEST_CASE("granrad stats: a simple cubic lattice end to end; bad input writes no
     CHECK(!std::filesystem::exists(d / "b3.json"));
   }
 }
+
+TEST_CASE("granrad stats: overlapping spheres across the periodic face: one contact each, lens counted once", "[voronoi][cli]") {
+  using granrad::testing::read_file;
+  using granrad::testing::run_granrad;
+  using granrad::testing::write_file;
+  granrad::testing::TempDir d("granrad_stats_periodic");
+  // Centres 0.02 m apart through the periodic face x = 0 = 0.4, radii 0.02 m: overlap 0.02 m.
+  write_file(d / "p.csv", "x,y,z,r\n0.01,0.05,0.05,0.02\n0.39,0.05,0.05,0.02\n");
+  const std::string box = "0,0,0,0.4,0.1,0.1";
+  const auto res = run_granrad({"stats", (d / "p.csv").string(), "--box", box, "--periodic", "x", "--out", (d / "s.json").string(), "-q"});
+  INFO(res.err);
+  REQUIRE(res.status == 0);
+  const std::string js = read_file(d / "s.json");
+  const double R = 0.02, dd = 0.02;
+  const double lens = pi * std::pow(2 * R - dd, 2) * (dd * dd + 4 * dd * R) / (12 * dd);  // equal radii
+  const double expect = 1 - (2 * sphere_volume(R) - lens) / 0.004;
+  CHECK(json_number(js, "mean_coordination") == 1);
+  // 1e-12: closed forms of O(1e-5 m^3) volumes against a 0.004 m^3 box, round-off ~1e-16.
+  CHECK(json_number(js, "porosity_region") == Approx(expect).epsilon(1e-12));
+  CHECK(json_number(js, "porosity_box_power_cells") == Approx(expect).epsilon(1e-12));
+  CHECK(json_number(js, "overlap_lens_volume_m3") == Approx(lens).epsilon(1e-12));
+  CHECK(std::abs(json_number(js, "cell_volume_sum_error")) < 1e-12);  // two cells, round-off
+}

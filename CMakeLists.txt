@@ -54,11 +54,13 @@ add_library(granrad_reference STATIC
   reference/particles/shell_conduction.cpp
   reference/particles/shell_registry.cpp
   reference/contact/contact_network.cpp
+  reference/contact/contact_registry.cpp
   reference/contact/neighbour_search.cpp
   reference/coupling/sphere_box.cpp
   reference/coupling/particle_coupling.cpp
   reference/driver/problem.cpp
   reference/driver/transient.cpp
+  reference/driver/contact_coupling.cpp
   reference/io/output_dir.cpp
   reference/io/writers.cpp
   reference/packing/dem.cpp

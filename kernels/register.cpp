@@ -3,8 +3,10 @@
 #include <memory>
 #include <omp.h>
 
+#include "kernels/contact/contact_conduction_omp.hpp"
 #include "kernels/particles/shell_conduction_omp.hpp"
 #include "kernels/radiation/dom_sweep_omp.hpp"
+#include "reference/contact/contact_registry.hpp"
 #include "reference/particles/shell_registry.hpp"
 #include "reference/radiation/registry.hpp"
 
@@ -15,6 +17,7 @@ void register_kernels() {
   register_shell_backend("openmp", [](const Material& m, int n, TimeScheme s) {
     return std::make_unique<ShellConductionOmp>(m, n, s);
   });
+  register_contact_backend("openmp", [](ContactList c) { return std::make_unique<ContactConductionOmp>(std::move(c)); });
 }
 
 int set_kernel_threads(int n) {

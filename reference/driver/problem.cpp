@@ -64,7 +64,11 @@ std::unique_ptr<Problem> assemble(const Scene& scene, std::function<void(int, do
     p->coupling = std::make_unique<ParticleCoupling>(p->mesh);
     p->coupling->update_geometry(p->particles);
   }
-  if (scene.convection.model != "none") {
+  if (scene.contact.model != "none") {
+    p->contact = std::make_unique<ContactCoupling>(p->scene, p->particles);
+    p->contact->rebuild(p->particles);
+  }
+  if (scene.gas.present) {  // convection or the contacts' gas layer use it
     p->gas.assign(m.cells(), scene.gas.state);
     for (int k = 0; k < m.n(2); ++k)
       for (int j = 0; j < m.n(1); ++j)

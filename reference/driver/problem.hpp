@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "reference/coupling/particle_coupling.hpp"
+#include "reference/driver/contact_coupling.hpp"
 #include "reference/mesh/mesh.hpp"
 #include "reference/particles/particle_set.hpp"
 #include "reference/particles/shell_conduction.hpp"
@@ -30,7 +31,8 @@ struct Problem {
   std::vector<ParticleSet> particles;
   std::vector<std::unique_ptr<ShellConduction>> shells;  // one per set
   std::unique_ptr<ParticleCoupling> coupling;            // when particles exist
-  std::vector<GasState> gas;                             // per cell, only with convection
+  std::vector<GasState> gas;                             // per cell, only with a gas
+  std::unique_ptr<ContactCoupling> contact;              // only with contact conduction
   // What the RTE sees: medium plus particles (Eqs. 16-17), per cell.
   std::vector<double> a_total, E_total;
 };

@@ -16,9 +16,9 @@ namespace {
 
 // Per-set work arrays, allocated once per run.
 struct SetWork {
-  std::vector<double> Q0, H, Q0r, Hr, Q0c, Hc, Ts_before, T_lin, T_start;
+  std::vector<double> Q0, H, Q0r, Hr, Q0c, Hc, Q0k, Hk, Ts_before, T_lin, T_start, window_sum;
   void resize(std::size_t n, int n_shell) {
-    for (auto* v : {&Q0, &H, &Q0r, &Hr, &Q0c, &Hc, &Ts_before, &T_lin}) v->assign(n, 0.0);
+    for (auto* v : {&Q0, &H, &Q0r, &Hr, &Q0c, &Hc, &Q0k, &Hk, &Ts_before, &T_lin, &window_sum}) v->assign(n, 0.0);
     T_start.assign(n * std::size_t(n_shell), 0.0);
   }
 };
@@ -58,6 +58,9 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
   const bool newton = sc.coupling.linearization == "implicit";
   const bool convection_on = sc.convection.model != "none";
   const bool series_film = sc.convection.surface == "series";
+  const bool contact_on = p.contact != nullptr;
+  const bool contact_implicit = sc.contact.linearization == "implicit";
+  const bool steady_max = sc.time.steady_measure == "max";
   const double dt = sc.time.dt;
 
   // Motion axis and residence time.
@@ -81,6 +84,10 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
   double window_sum = 0, window_start = 0;
   int window_steps = 0, windows_done = 0;
   MechanismHeat window_energy;
+  std::vector<double> T_theta_flat(contact_on ? p.contact->size() : 0);  // for the walls' contact heat
+  std::vector<double> window_prev;  // per-particle window means of the previous window ("max")
+  bool relative_motion = false;     // sets moving at different velocities: search every step
+  for (const auto& spec : sc.particles) relative_motion = relative_motion || spec.velocity != sc.particles[0].velocity;
   std::vector<double> outputs = sc.time.output_times;
   std::sort(outputs.begin(), outputs.end());
   std::size_t next_output = 0;
@@ -124,6 +131,9 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
       res.rte_particles += parts * h;
     }
 
+    // Contact conduction at the start of the step: conductances at T^n, Q_contact(T^n), H_i.
+    if (contact_on) p.contact->update(p.particles);
+
     // 3-4. Surface heat, linear in T_p, and the shell update.
     MechanismHeat rate;
     for (std::size_t s = 0; s < p.particles.size(); ++s) {
@@ -134,7 +144,27 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
       for (std::size_t i = 0; i < ps.size(); ++i) {
         w.Ts_before[i] = ps.surface_T(i);
         w.T_lin[i] = w.Ts_before[i];
-        w.Q0c[i] = w.Hc[i] = 0;
+        w.Q0c[i] = w.Hc[i] = w.Q0k[i] = w.Hk[i] = 0;
+        if (contact_on && ps.active[i]) {
+          // Contacts (Vargas & McCarthy; contact_coupling.hpp): Q = Q(T^n) - H_i (T_i - T_i^n)
+          // implicit in the particle's own temperature, neighbours at T^n; or Q(T^n) explicit.
+          const double Hi = p.contact->conductance(s, i);
+          w.Q0k[i] = p.contact->heat(s, i) + (contact_implicit ? Hi * w.Ts_before[i] : 0.0);
+          w.Hk[i] = contact_implicit ? Hi : 0.0;
+          if (!contact_implicit) {
+            // Lumped stability limit of the explicit exchange: dt <= 2 m c / H_i (a necessary
+            // condition, like the radiation guard below).
+            const double R = ps.r[i];
+            const double mc = ps.material.density * ps.material.heat_capacity * 4.0 / 3.0 * pi * R * R * R;
+            if (h * Hi > 2.0 * mc) {
+              std::ostringstream msg;
+              msg << "explicit contact conduction is unstable at this step: particle " << ps.id[i] << " of set '" << ps.name
+                  << "' at t = " << t << " s has contact conductances summing to " << Hi << " W/K, so dt = " << h
+                  << " s exceeds 2 m c / H = " << 2.0 * mc / Hi << " s; reduce time.dt or use contact.linearization = \"implicit\"";
+              throw SolverError("contact", msg.str());
+            }
+          }
+        }
         if (convection_on && ps.active[i]) {
           const double R = ps.r[i], A = 4.0 * pi * R * R;
           const GasState& g = p.gas[p.coupling->cell_of(ps.x[i], ps.y[i], ps.z[i])];
@@ -194,8 +224,8 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
           if (radiation_on && ps.active[i])
             p.coupling->radiation_heat(p.particles, s, i, p.radiation->G(), consistent, implicit, w.T_lin[i], w.Q0r[i],
                                        w.Hr[i]);
-          w.Q0[i] = w.Q0r[i] + w.Q0c[i];
-          w.H[i] = w.Hr[i] + w.Hc[i];
+          w.Q0[i] = w.Q0r[i] + w.Q0c[i] + w.Q0k[i];
+          w.H[i] = w.Hr[i] + w.Hc[i] + w.Hk[i];
         }
         p.shells[s]->step(h, ps.size(), ps.r.data(), w.Q0.data(), w.H.data(), ps.T.data(), ps.Q_eff.data());
         if (!(newton && radiation_on)) break;
@@ -231,21 +261,32 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
         const double Tth = theta * ps.surface_T(i) + (1 - theta) * w.Ts_before[i];
         ps.Q_rad[i] = w.Q0r[i] - w.Hr[i] * Tth;
         ps.Q_conv[i] = w.Q0c[i] - w.Hc[i] * Tth;
-        ps.Q_contact[i] = 0;
+        ps.Q_contact[i] = w.Q0k[i] - w.Hk[i] * Tth;
+        if (contact_on) T_theta_flat[p.contact->flat_index(s, i)] = contact_implicit ? Tth : w.Ts_before[i];
+        rate.contact += ps.Q_contact[i];
         rate.rad += ps.Q_rad[i];
         rate.conv += ps.Q_conv[i];
         (ps.Q_conv[i] >= 0 ? rate.conv_gain : rate.conv_loss) += ps.Q_conv[i];
       }
     }
+    if (contact_on) {
+      const auto qw = p.contact->wall_heat_at(T_theta_flat);
+      for (int side = 0; side < n_sides; ++side) {
+        res.walls_contact[side] += qw[side] * h;
+        res.walls_contact_last[side] = qw[side];
+      }
+    }
     res.heat_last = rate;
-    for (auto [acc, r] : {std::pair{&res.energy.rad, rate.rad}, {&res.energy.conv, rate.conv},
-                          {&res.energy.conv_gain, rate.conv_gain}, {&res.energy.conv_loss, rate.conv_loss}})
-      *acc += r * h;
-    for (auto [acc, r] : {std::pair{&window_energy.rad, rate.rad}, {&window_energy.conv, rate.conv},
-                          {&window_energy.conv_gain, rate.conv_gain}, {&window_energy.conv_loss, rate.conv_loss}})
-      *acc += r * h;
+    for (MechanismHeat* e : {&res.energy, &window_energy}) {
+      e->rad += rate.rad * h;
+      e->conv += rate.conv * h;
+      e->conv_gain += rate.conv_gain * h;
+      e->conv_loss += rate.conv_loss * h;
+      e->contact += rate.contact * h;
+    }
 
     // 6. Motion and recycling.
+    bool network_changed = relative_motion;
     for (std::size_t s = 0; s < p.particles.size(); ++s) {
       auto& ps = p.particles[s];
       const auto& v = sc.particles[s].velocity;
@@ -262,6 +303,7 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
           for (int a = 0; a < 3; ++a) inside = inside && c[a] >= m.lo(a) && c[a] <= m.hi(a);
           if (!inside) {
             ps.active[i] = 0;
+            network_changed = true;
             exits.push_back({t + h, ps.surface_T(i)});
             ps.Q_rad[i] = ps.Q_conv[i] = ps.Q_contact[i] = 0;
           }
@@ -272,6 +314,7 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
         if (!out) continue;
         double* T = &ps.T[i * ps.n_shell];
         exits.push_back({t + h, ps.surface_T(i)});
+        network_changed = true;
         res.recycled_out += p.shells[s]->enthalpy(ps.r[i], T);
         *c += v[axis] > 0 ? -length : length;
         for (int k = 0; k < ps.n_shell; ++k) T[k] = sc.motion.inlet_temperature;
@@ -279,26 +322,44 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
         ++ps.passes[i];
       }
     }
+    if (contact_on && network_changed) p.contact->rebuild(p.particles);
     t += h;
     res.steps = step + 1;
 
     // Windows for the steady-state criterion and the window-mean heat rates.
     const double meanT = mean_surface_T(p);
     window_sum += meanT * h;
+    if (steady_max)
+      for (std::size_t s = 0; s < p.particles.size(); ++s)
+        for (std::size_t i = 0; i < p.particles[s].size(); ++i) work[s].window_sum[i] += p.particles[s].surface_T(i) * h;
     ++window_steps;
     if (t - window_start >= res.window * (1 - 1e-9)) {
       res.previous_window_mean_T = res.last_window_mean_T;
       res.last_window_mean_T = window_sum / (t - window_start);
       const double len = t - window_start;
       res.heat_window = {window_energy.rad / len, window_energy.conv / len, window_energy.conv_gain / len,
-                         window_energy.conv_loss / len, 0.0};
+                         window_energy.conv_loss / len, window_energy.contact / len};
+      double change = std::abs(res.last_window_mean_T - res.previous_window_mean_T);
+      if (steady_max) {
+        // The largest change of a particle's own window mean between consecutive windows.
+        std::vector<double> now;
+        for (std::size_t s = 0; s < p.particles.size(); ++s)
+          for (std::size_t i = 0; i < p.particles[s].size(); ++i) {
+            now.push_back(work[s].window_sum[i] / len);
+            work[s].window_sum[i] = 0;
+          }
+        change = 0;
+        if (window_prev.size() == now.size())
+          for (std::size_t k = 0; k < now.size(); ++k) change = std::max(change, std::abs(now[k] - window_prev[k]));
+        window_prev = std::move(now);
+      }
+      res.last_window_change = change;
       ++windows_done;
       window_sum = 0;
       window_steps = 0;
       window_start = t;
       window_energy = {};
-      if (sc.time.until_steady && windows_done >= 2 &&
-          std::abs(res.last_window_mean_T - res.previous_window_mean_T) < sc.time.steady_tolerance) {
+      if (sc.time.until_steady && windows_done >= 2 && change < sc.time.steady_tolerance) {
         res.steady = true;
       }
     }
@@ -313,7 +374,7 @@ TransientResult run_transient(Problem& p, const TransientHooks& hooks) {
     res.last_window_mean_T = window_sum / std::max(t - window_start, 1e-300);
     const double len = std::max(t - window_start, 1e-300);
     res.heat_window = {window_energy.rad / len, window_energy.conv / len, window_energy.conv_gain / len,
-                       window_energy.conv_loss / len, 0.0};
+                       window_energy.conv_loss / len, window_energy.contact / len};
   }
   res.time = t;
   res.particle_enthalpy_change = particle_enthalpy(p) - H_start;

@@ -4,7 +4,8 @@
 //   2. radiation (every radiation.every steps): the RTE with the medium's and the particles'
 //      absorption and emission (Eqs. 14-17);
 //   3. each particle's surface heat, linear in its surface temperature: radiation (Eq. 18,
-//      linearised), convection (Eqs. 7-10);
+//      linearised), convection (Eqs. 7-10), contact conduction (Vargas & McCarthy; conductances
+//      and neighbours at the start of the step, contact_coupling.hpp);
 //   4. shell conduction of every particle (Eq. 6), which integrates that heat; with
 //      radiation.linearization = "implicit" steps 3-4 are repeated with the radiation term
 //      linearised about the new surface temperature (Newton) until it changes by less than
@@ -19,7 +20,9 @@
 // Stops at time.end, or earlier at a statistically steady state when time.until_steady:
 // windows of length W (time.steady_window, default one residence time L/|u_p|, or end/10
 // without motion) are averaged; steady when the window-mean surface temperature of all
-// particles changes by less than time.steady_tolerance [K] between two consecutive windows.
+// particles changes by less than time.steady_tolerance [K] between two consecutive windows
+// (time.steady_measure = "max": the largest change of any particle's own window mean).
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -38,6 +41,7 @@ struct TransientResult {
   bool steady = false;         // stopped by the steady-state criterion
   double window = 0;           // [s] averaging window W
   double last_window_mean_T = 0, previous_window_mean_T = 0;  // [K]
+  double last_window_change = 0;  // [K] the steady measure between the last two windows
   RadiationStats radiation;    // last radiation solve
   int radiation_solves = 0;
   int radiation_iterations = 0;  // summed over solves
@@ -51,6 +55,8 @@ struct TransientResult {
   double walls_net = 0;                  // integral of sum of wall Q_net
   double medium_net = 0;                 // integral of the grey medium's own net absorption
   double rte_particles = 0;              // integral of what the RTE lost to the particles
+  std::array<double, 6> walls_contact{};       // heat into each wall through particle contacts [J]
+  std::array<double, 6> walls_contact_last{};  // its rate in the last step [W]
   // Outlet statistics: surface temperature of particles as they leave (over the last window,
   // or over the whole run if none left in it).
   std::size_t outlet_count = 0;

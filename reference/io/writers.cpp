@@ -111,6 +111,8 @@ void write_summary_json(const std::filesystem::path& file, const Problem& p, con
     j.value("window_s", tr->window);
     j.value("last_window_mean_T_K", tr->last_window_mean_T);
     j.value("previous_window_mean_T_K", tr->previous_window_mean_T);
+    j.value("steady_measure", p.scene.time.steady_measure);
+    j.value("last_window_change_K", tr->last_window_change);
     j.value("radiation_solves", tr->radiation_solves);
     j.value("radiation_iterations", tr->radiation_iterations);
     j.value("seconds", tr->seconds);
@@ -132,6 +134,17 @@ void write_summary_json(const std::filesystem::path& file, const Problem& p, con
     j.end_object();
     j.value("porosity_clamped_cells", p.coupling->clamped_cells());
     j.end_object();
+    if (p.contact) {
+      j.begin_object("contacts");
+      j.value("model", p.scene.contact.model);
+      j.value("pairs", p.contact->pair_contacts());
+      j.value("walls", p.contact->wall_contacts());
+      j.value("searches", p.contact->searches());
+      j.begin_object("wall_heat_last_step_W");
+      for (int side = 0; side < n_sides; ++side) j.value(side_name(side), tr->walls_contact_last[side]);
+      j.end_object();
+      j.end_object();
+    }
     j.begin_object("energy_run");
     j.value("particle_enthalpy_change_J", tr->particle_enthalpy_change);
     j.value("recycled_out_J", tr->recycled_out);
@@ -142,8 +155,16 @@ void write_summary_json(const std::filesystem::path& file, const Problem& p, con
     j.value("walls_net_J", tr->walls_net);
     j.value("medium_net_J", tr->medium_net);
     // Shell integration: enthalpy change minus the heat put in (round-off).
-    j.value("particle_balance_residual_J", tr->particle_enthalpy_change - (tr->energy.rad + tr->energy.conv) +
-                                               tr->recycled_out - tr->recycled_in);
+    j.value("particles_contact_J", tr->energy.contact);
+    double walls_contact = 0;
+    for (double q : tr->walls_contact) walls_contact += q;
+    j.value("walls_contact_J", walls_contact);
+    j.value("particle_balance_residual_J",
+            tr->particle_enthalpy_change - (tr->energy.rad + tr->energy.conv + tr->energy.contact) + tr->recycled_out -
+                tr->recycled_in);
+    // Contact exchange: what the particles received plus what the walls received through
+    // contacts (round-off with contact.linearization = "explicit"; O(dt) when implicit).
+    if (p.contact) j.value("contact_imbalance_J", tr->energy.contact + walls_contact);
     // Radiation coupling: what the RTE lost to the particles minus what they received
     // (zero for the consistent reading with explicit coupling; docs/model.md).
     j.value("coupling_imbalance_J", tr->rte_particles - tr->energy.rad);

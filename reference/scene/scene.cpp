@@ -97,6 +97,19 @@ std::vector<double> read_axis(const TomlTable& ax, double lo, double hi) {
   return require_increasing(ax, "segments", std::move(f));
 }
 
+// k(T) as a number (constant) or an array of polynomial coefficients c0, c1, ... (T in K).
+Conductivity read_conductivity(const TomlTable& t, const std::string& key) {
+  Conductivity k;
+  if (t.is_array(key)) {
+    k.coeffs = t.get_doubles(key);
+    if (k.coeffs.empty() || k.coeffs.size() > 8)
+      t.fail(key, "a polynomial k(T) = c0 + c1 T + ... needs 1 to 8 coefficients");
+  } else {
+    k.coeffs = {require_positive(t, key, t.get_double(key))};
+  }
+  return k;
+}
+
 BoundarySpec read_boundary(const TomlTable& t, int side, const Box& domain) {
   BoundarySpec b;
   const std::string type = t.get_string("type");
@@ -132,6 +145,10 @@ BoundarySpec read_boundary(const TomlTable& t, int side, const Box& domain) {
     }
   }
   b.emissivity = require_emissivity(t, "emissivity", t.get_double("emissivity"));
+  if (t.has("contact_conductivity")) {
+    b.has_contact_conductivity = true;
+    b.contact_conductivity = read_conductivity(t, "contact_conductivity");
+  }
   if (t.has("patch")) {
     for (const auto& p : t.get_tables("patch")) {
       WallPatch w{read_box(p, domain), require_nonnegative(p, "temperature", p.get_double("temperature")),
@@ -173,13 +190,7 @@ Material read_material(const TomlTable& t) {
   Material m;
   m.density = require_positive(t, "density", t.get_double("density"));
   m.heat_capacity = require_positive(t, "heat_capacity", t.get_double("heat_capacity"));
-  if (t.is_array("conductivity")) {
-    m.conductivity.coeffs = t.get_doubles("conductivity");
-    if (m.conductivity.coeffs.empty() || m.conductivity.coeffs.size() > 8)
-      t.fail("conductivity", "a polynomial k(T) = c0 + c1 T + ... needs 1 to 8 coefficients");
-  } else {
-    m.conductivity.coeffs = {require_positive(t, "conductivity", t.get_double("conductivity"))};
-  }
+  m.conductivity = read_conductivity(t, "conductivity");
   m.emissivity = require_emissivity(t, "emissivity", t.get_double("emissivity"));
   // Elastic constants are needed only by contact conduction (issue 4): optional here.
   m.young = t.has("young") ? require_positive(t, "young", t.get_double("young")) : 0.0;
@@ -189,8 +200,9 @@ Material read_material(const TomlTable& t) {
   return m;
 }
 
-// Spheres must lie inside the domain; along the motion axis of a recycling bed they may
-// straddle the inlet and outlet faces (centre inside).
+// Spheres must lie inside the domain, up to the set's max_wall_overlap (a DEM packing presses
+// its spheres slightly into the walls they rest on); along the motion axis of a recycling bed
+// they may straddle the inlet and outlet faces (centre inside).
 void check_spheres(const TomlTable& t, const std::string& file, const ParticleSetSpec& ps, const Box& domain,
                    int free_axis) {
   const char* ax = "xyz";
@@ -198,12 +210,14 @@ void check_spheres(const TomlTable& t, const std::string& file, const ParticleSe
     const double c[3] = {sp.x, sp.y, sp.z};
     for (int a = 0; a < 3; ++a) {
       const double slack = 1e-9 * (domain.hi[a] - domain.lo[a]);
-      const double reach = a == free_axis ? 0.0 : sp.r;
+      const double allowed = ps.max_wall_overlap >= 0 ? ps.max_wall_overlap : 1e-3 * sp.r;
+      const double reach = a == free_axis ? 0.0 : sp.r - allowed;
       if (c[a] - reach < domain.lo[a] - slack || c[a] + reach > domain.hi[a] + slack) {
         std::ostringstream m;
         m.precision(10);
         m << "particle at (" << sp.x << ", " << sp.y << ", " << sp.z << ") with r = " << sp.r
-          << " lies outside the domain along " << ax[a] << " [" << domain.lo[a] << ", " << domain.hi[a] << "]";
+          << " lies outside the domain along " << ax[a] << " [" << domain.lo[a] << ", " << domain.hi[a]
+          << "] by more than max_wall_overlap = " << allowed << " m";
         // Inline spheres are named by their key, counting from 0 like every array element.
         if (file.empty()) t.fail("spheres[" + std::to_string(sp.row - 1) + "]", m.str());
         throw InputError(file, "", "row " + std::to_string(sp.row) + ": " + m.str());
@@ -244,6 +258,8 @@ ParticleSetSpec read_particles(const TomlTable& t, const std::filesystem::path& 
   ps.scheme = t.get_string("scheme", ps.scheme);
   require_choice(t, "scheme", ps.scheme, {"backward_euler", "crank_nicolson"});
   if (t.has("velocity")) ps.velocity = t.get_vec3("velocity");
+  if (t.has("max_wall_overlap"))
+    ps.max_wall_overlap = require_nonnegative(t, "max_wall_overlap", t.get_double("max_wall_overlap"));
   ps.material = read_material(t.get_table("material"));
   // The shell conduction needs k_p(T) > 0: a conductivity polynomial must at least be
   // positive at the temperatures the particles start (and re-enter) at.
@@ -391,6 +407,8 @@ Scene parse_table(const toml::table& root, const std::string& source, const std:
     if (s.time.until_steady) {
       s.time.steady_window = require_nonnegative(t, "steady_window", t.get_double("steady_window", 0.0));
       s.time.steady_tolerance = require_positive(t, "steady_tolerance", t.get_double("steady_tolerance", 0.5));
+      s.time.steady_measure = t.get_string("steady_measure", s.time.steady_measure);
+      require_choice(t, "steady_measure", s.time.steady_measure, {"mean", "max"});
     }
     if (t.has("output_times")) {
       s.time.output_times = t.get_doubles("output_times");
@@ -421,9 +439,47 @@ Scene parse_table(const toml::table& root, const std::string& source, const std:
     if (s.convection.model != "none" && s.particles.empty()) c.fail("model", "convection needs particles");
     c.finish();
   }
+  if (top.has("contact")) {
+    auto c = top.get_table("contact");
+    s.contact.model = c.get_string("model");
+    require_choice(c, "model", s.contact.model, {"vargas_mccarthy", "none"});
+    if (s.contact.model != "none") {
+      if (s.particles.empty()) c.fail("model", "contact conduction needs particles");
+      s.contact.gap_tolerance = require_nonnegative(c, "gap_tolerance", c.get_double("gap_tolerance", 0.0));
+      s.contact.walls = c.get_bool("walls", true);
+      if (c.has("packing_young")) {
+        s.contact.packing_young = require_positive(c, "packing_young", c.get_double("packing_young"));
+        for (std::size_t k = 0; k < s.particles.size(); ++k)
+          if (!(s.particles[k].material.young > 0))
+            c.fail("packing_young", "needs the real Young's modulus of every particle material (particles[" +
+                                        std::to_string(k) + "].material.young)");
+      }
+      s.contact.linearization = c.get_string("linearization", s.contact.linearization);
+      require_choice(c, "linearization", s.contact.linearization, {"implicit", "explicit"});
+      s.contact.gas_layer = c.get_bool("gas_layer", false);
+      if (s.contact.gas_layer) {
+        s.contact.l_min = require_positive(c, "l_min", c.get_double("l_min", s.contact.l_min));
+        s.contact.r_out_factor = require_positive(c, "r_out_factor", c.get_double("r_out_factor", s.contact.r_out_factor));
+      }
+    }
+    c.finish();
+  }
+  {
+    // Walls in contact with particles need their conductivity; other walls must not give one.
+    const bool wall_contacts = s.contact.model != "none" && s.contact.walls;
+    for (int side = 0; side < n_sides; ++side) {
+      const auto& b = s.boundaries[side];
+      const std::string key = "boundaries." + std::string(side_name(side)) + ".contact_conductivity";
+      if (b.kind == BoundaryKind::wall && wall_contacts && !b.has_contact_conductivity)
+        throw InputError(source, key, "missing: contact conduction with the walls (contact.walls = true) needs each wall's conductivity [W/(m K)]");
+      if (b.has_contact_conductivity && !wall_contacts)
+        throw InputError(source, key, "unused: no particle-wall contact conduction (contact.model = \"none\" or contact.walls = false)");
+    }
+  }
+  const bool gas_used = s.convection.model != "none" || s.contact.gas_layer;
   if (top.has("gas")) {
     auto g = top.get_table("gas");
-    if (s.convection.model == "none") g.fail("", "unused: no convection model uses the gas state");
+    if (!gas_used) g.fail("", "unused: neither a convection model nor the contacts' gas layer uses the gas state");
     s.gas.present = true;
     s.gas.state = read_gas_state(g);
     if (g.has("region")) {
@@ -434,6 +490,8 @@ Scene parse_table(const toml::table& root, const std::string& source, const std:
       }
     }
     g.finish();
+  } else if (s.contact.gas_layer) {
+    top.fail("gas", "missing: contact.gas_layer needs the gas state ([gas] with its conductivity)");
   } else if (s.convection.model != "none") {
     top.fail("gas", "missing: convection needs the gas state ([gas] with temperature, conductivity, viscosity, density, heat_capacity)");
   }

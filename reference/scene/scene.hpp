@@ -44,6 +44,19 @@ struct BoundarySpec {
   }
   double emissivity = 1;   // [-]   (wall), grey and diffuse, Eqs. 19-21
   std::vector<WallPatch> patches;
+  // Particle-wall contact conduction (issue 4): the wall's conductivity k_w(T) [W/(m K)]
+  // (polynomial in T [K], like a particle material's); needed by a wall when contacts with walls
+  // are on, an unused key otherwise.
+  bool has_contact_conductivity = false;
+  Conductivity contact_conductivity;
+  // Temperature [K] of the wall at a point p on it (side the wall's index, Mesh order): the last
+  // patch whose rectangle contains p, else the profile or the uniform temperature. The same rule
+  // the radiation faces use for their centres (boundary.cpp), here at a contact point.
+  double temperature_at_point(const std::array<double, 3>& p) const {
+    for (auto it = patches.rbegin(); it != patches.rend(); ++it)
+      if (it->box.contains(p)) return it->temperature;
+    return temperature_at(profile_axis >= 0 ? p[profile_axis] : 0.0);
+  }
 };
 
 // A grey, non-scattering medium given by absorption coefficient and temperature: the RTE
@@ -82,6 +95,9 @@ struct ParticleSetSpec {
   int n_shell = 40;                      // shells per sphere (Eq. 6; the paper: 40)
   std::string scheme = "backward_euler";  // backward_euler | crank_nicolson
   std::array<double, 3> velocity{0, 0, 0};  // prescribed particle velocity [m/s]
+  // How far a sphere may reach through a wall [m] (DEM packings press spheres slightly into
+  // the walls); negative: the default, 1e-3 of each sphere's radius.
+  double max_wall_overlap = -1;
 };
 
 // Gas state prescribed by the scene (no gas solver yet): uniform, or per region (the last
@@ -123,6 +139,29 @@ struct RadiationCouplingSpec {
   int every = 1;                          // radiation solve every N time steps
 };
 
+// Contact conduction between particles and with the walls (issue 4; Vargas & McCarthy 2001,
+// 2002; formulas in reference/contact/contact_formulas.hpp, docs/contact.md).
+struct ContactSpec {
+  std::string model = "none";        // vargas_mccarthy | none
+  double gap_tolerance = 0;          // [m] contact criterion: overlap > -gap_tolerance
+  // Young's modulus [Pa] the packing was made with, when softer than the material's (DEM
+  // packings are usually made soft): the overlap delta of the packing then implies the normal
+  // force F = (4/3) E*_pack sqrt(R*) delta^(3/2), and the contact radius is Hertz's for that
+  // force with the real moduli, a = (3 F R* / (4 E*))^(1/3) = (E*_pack / E*)^(1/3) sqrt(R* delta)
+  // (Hertz; Johnson 1985 ch. 4). 0: the packing's overlaps are the real ones, a = sqrt(R* delta).
+  // A wall counts as the particle's material in both (so only the ratio matters).
+  double packing_young = 0;
+  bool walls = true;                 // particle-wall contacts with the scene's walls
+  // implicit: Q_i = sum_c H_c (T_j^n - T_i), T_i at the step's own (theta-weighted) surface
+  //           temperature, the neighbours at the start of the step (unconditionally stable);
+  // explicit: Q_i = sum_c H_c (T_j^n - T_i^n) (exactly antisymmetric: conserves energy to
+  //           round-off; stability guard dt <= 2 m c / sum_c H_c).
+  std::string linearization = "implicit";
+  bool gas_layer = false;            // conduction through the gas near the contact (needs [gas])
+  double l_min = 1e-7;               // [m] gas-kinetic / roughness length of the gas layer
+  double r_out_factor = 0.5;         // outer radius of the gas layer / R* [-]
+};
+
 // Time loop (issue 3): needed when particles are present.
 struct TimeSpec {
   double dt = 0;             // [s]
@@ -130,6 +169,11 @@ struct TimeSpec {
   bool until_steady = false;  // stop at statistical steady state (docs/scenes.md)
   double steady_window = 0;  // [s] averaging window; 0: one residence time
   double steady_tolerance = 0.5;  // [K] change of the window-mean surface temperature
+  // What the tolerance applies to: "mean" (the window mean over all particles; for streaming
+  // beds, whose particles recycle) or "max" (the largest change of any particle's own
+  // window-mean surface temperature; for fixed beds, where a steady mean can hide a hot side
+  // still heating while the cold side cools).
+  std::string steady_measure = "mean";
   std::vector<double> output_times;  // [s] extra particles.csv snapshots
 };
 
@@ -156,6 +200,7 @@ struct Scene {
   RadiationCouplingSpec coupling;
   TimeSpec time;
   MotionSpec motion;
+  ContactSpec contact;
   bool transient() const { return !particles.empty(); }
 };
 

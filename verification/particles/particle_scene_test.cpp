@@ -634,7 +634,7 @@ TEST_CASE("particle scene errors: [convection] and [gas]", "[particles][scene][e
   const SceneText rm = SceneText(gas).set("convection", "model", "\"ranz_marshall\"");
   CHECK_NOTHROW(parse(rm));
   // [gas] without convection: unused
-  expect_error(gas, "gas", {"unused", "no convection model uses the gas state"});
+  expect_error(gas, "gas", {"unused", "nor the contacts' gas layer uses the gas state"});
   expect_error(SceneText(gas).set("convection", "model", "\"none\""), "gas", {"unused"});
   // convection without [gas]
   expect_error(valid().set("convection", "model", "\"ranz_marshall\""), "gas",

@@ -449,3 +449,45 @@ TEST_CASE("granrad stats: overlapping spheres across the periodic face: one cont
   CHECK(json_number(js, "overlap_lens_volume_m3") == Approx(lens).epsilon(1e-12));
   CHECK(std::abs(json_number(js, "cell_volume_sum_error")) < 1e-12);  // two cells, round-off
 }
+
+TEST_CASE("random polydisperse overlapping spheres: cells and solids against brute-force Monte Carlo", "[voronoi]") {
+  // Independent check on a non-lattice configuration: a point belongs to the cell of the sphere
+  // of least power |x - c|^2 - r^2 (the definition), and to the solid of that cell if its power
+  // there is negative. 4e5 seeded uniform points in the box.
+  StatsBox box;
+  box.lo = {0, 0, 0};
+  box.hi = {0.1, 0.08, 0.06};
+  const Spheres s = random_packing(40, box, 0.005, 0.015, 0.2, 99);
+  REQUIRE(s.size() == 40);
+  const PowerCells c = cells_of(s, box);
+  const std::size_t N = 400000;
+  std::vector<double> in_cell(s.size(), 0), in_solid(s.size(), 0);
+  std::mt19937_64 gen(4);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (std::size_t k = 0; k < N; ++k) {
+    const double p[3] = {0.1 * u(gen), 0.08 * u(gen), 0.06 * u(gen)};
+    std::size_t best = 0;
+    double pw = std::numeric_limits<double>::infinity();
+    for (std::size_t q = 0; q < s.size(); ++q) {
+      const double dx = p[0] - s.x[q], dy = p[1] - s.y[q], dz = p[2] - s.z[q];
+      const double w = dx * dx + dy * dy + dz * dz - s.r[q] * s.r[q];
+      if (w < pw) {
+        pw = w;
+        best = q;
+      }
+    }
+    in_cell[best] += 1;
+    if (pw < 0) in_solid[best] += 1;
+  }
+  const double V = 0.1 * 0.08 * 0.06;
+  for (std::size_t q = 0; q < s.size(); ++q) {
+    // Binomial counts: 5 standard deviations sqrt(N f (1 - f)) of the expected count N f
+    // (a false failure somewhere among 80 checks has probability ~5e-5; the seed is fixed).
+    for (int which = 0; which < 2; ++which) {
+      const double f = (which ? c.solid_volume[q] : c.cell_volume[q]) / V;
+      const double count = which ? in_solid[q] : in_cell[q];
+      INFO("sphere " << q << (which ? " solid" : " cell") << " expected fraction " << f);
+      CHECK(std::abs(count - N * f) < 5 * std::sqrt(N * f * (1 - f)) + 1);
+    }
+  }
+}

@@ -332,7 +332,10 @@ int stats(const StatsOptions& o, std::ostream& out) {
   auto stage = [&](const std::string& file, const std::string& option) {
     const std::filesystem::path target = std::filesystem::absolute(file);
     if (target.filename().empty()) throw InputError(file, option, "must name a file");
-    dirs.push_back(std::make_unique<OutputDir>(target.parent_path()));
+    const std::filesystem::path parent = target.parent_path().lexically_normal();
+    for (auto& d : dirs)  // one OutputDir per directory (they would share one staging directory)
+      if (d->target() == parent) return d->file(target.filename().string());
+    dirs.push_back(std::make_unique<OutputDir>(parent));
     return dirs.back()->file(target.filename().string());
   };
   if (!o.out.empty()) {

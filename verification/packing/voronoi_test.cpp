@@ -393,6 +393,12 @@ TEST_CASE("granrad stats: a simple cubic lattice end to end; bad input writes no
   CHECK(json_number(js, "porosity_region") == Approx(1 - pi / 6).epsilon(1e-12));
   CHECK(json_number(js, "mean", "faces") == Approx((8 * 3 + 12 * 4 + 6 * 5 + 1 * 6) / 27.0).epsilon(1e-15));
   const std::string pp = read_file(d / "pp.csv");
+  // Both outputs into one directory that does not exist yet (one staging directory for both).
+  const auto two = run_granrad({"stats", (d / "sc.csv").string(), "--box", box, "--gap", "1e-6", "--out", (d / "new" / "s.json").string(),
+                                "--per-particle", (d / "new" / "pp.csv").string(), "-q"});
+  CHECK(two.status == 0);
+  CHECK(read_file(d / "new" / "pp.csv") == pp);
+  CHECK(std::filesystem::exists(d / "new" / "s.json"));
   CHECK(std::count(pp.begin(), pp.end(), '\n') == 28);
   // A region holding only the centre sphere's cell: porosity 1 - pi/6, one particle with 6 contacts.
   const auto reg = run_granrad({"stats", (d / "sc.csv").string(), "--box", box, "--gap", "1e-6", "--region",

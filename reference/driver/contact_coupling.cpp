@@ -5,6 +5,7 @@
 
 #include "reference/contact/contact_formulas.hpp"
 #include "reference/contact/contact_registry.hpp"
+#include "reference/contact/neighbour_search.hpp"
 #include "reference/core/error.hpp"
 #include "reference/mesh/mesh.hpp"
 
@@ -54,7 +55,9 @@ void ContactCoupling::rebuild(const std::vector<ParticleSet>& sets) {
     }
   ContactSearch search;
   search.gap_tolerance = scene_.contact.gap_tolerance;
-  const ContactList found = find_contacts(x.size(), x.data(), y.data(), z.data(), r.data(), walls, search);
+  // The cell-list search: the same list as the all-pairs reference find_contacts, bit for bit
+  // (test_voronoi), in O(n) (docs/packing_stats.md).
+  const ContactList found = find_contacts_fast(x.size(), x.data(), y.data(), z.data(), r.data(), walls, search);
   ++searches_;
 
   list_ = ContactList{};

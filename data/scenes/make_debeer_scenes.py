@@ -7,7 +7,8 @@ For both temperature pairs (400 C, 800 C) and both tests ((a) radiation only, (b
 with contact conduction), on two packings: granrad's DEM bed (data/packings/debeer_332.csv) and
 the P1 study's own pebble positions (data/packings/debeer_p1_*_fit.csv), so that pebbles can be
 compared one by one with P1. Writes data/scenes/debeer_{400,800}_{radiation,full}.toml and
-data/scenes/debeer_p1_{400,800}_{radiation,full}.toml.
+data/scenes/debeer_p1_{400,800}_{radiation,full}.toml, and debeer_p1_800_full_soft.toml (contact
+radii from the P1 DEM's soft overlaps as they stand, no packing_young: a sensitivity study).
 """
 import os
 
@@ -21,7 +22,7 @@ CASES = {
 GRAPHITE_K = "[240.047, -0.3554, 0.0002, -6e-8]"  # cases.md cubic fit, T in K
 
 
-def scene(case, variant, packing):
+def scene(case, variant, packing, soft_overlaps=False):
     hot, cold, prof, T0 = CASES[case]
     full = variant == "full"
     p1 = packing == "p1"
@@ -98,7 +99,7 @@ tolerance = 1e-8
 model = "vargas_mccarthy"
 walls = true
 linearization = "implicit"
-{"packing_young = 4.8e6          # [Pa] the P1 DEM's soft Young's modulus (in.liggghts_init): contact radii from the implied force" + chr(10) if p1 else ""}""")
+{"packing_young = 4.8e6          # [Pa] the P1 DEM's soft Young's modulus (in.liggghts_init): contact radii from the implied force" + chr(10) if p1 and not soft_overlaps else ""}{"# No packing_young: contact radii from the soft P1 DEM overlaps as they stand (sensitivity study, docs/debeer.md)" + chr(10) if soft_overlaps else ""}""")
     return "".join(lines)
 
 
@@ -109,3 +110,9 @@ for case in (400, 800):
             with open(os.path.join(HERE, name), "w") as f:
                 f.write(scene(case, variant, packing))
             print("wrote", name)
+# Sensitivity: the contact radius from the P1 packing's soft overlaps taken at face value.
+with open(os.path.join(HERE, "debeer_p1_800_full_soft.toml"), "w") as f:
+    f.write(scene(800, "full", "p1", soft_overlaps=True).replace(
+        'title = "De Beer pebble bed, 800 C, radiation + contact conduction, P1 positions"',
+        'title = "De Beer pebble bed, 800 C, radiation + contact conduction, P1 positions, soft overlaps"'))
+print("wrote debeer_p1_800_full_soft.toml")

@@ -340,6 +340,10 @@ PowerCells power_cells(std::size_t n, const double* x, const double* y, const do
     for (std::size_t f = 0; f < poly.n_faces(); ++f) {
       const int t = poly.tag(f);
       if (t < 0) {
+        const int side = -t - 1;
+        if (box.periodic[std::size_t(side / 2)])  // the images did not bound the cell
+          throw std::invalid_argument("power_cells: particle " + std::to_string(p) + ": its cell reaches a period away along " +
+                                      std::string(1, char('x' + side / 2)) + " (period too short for this packing)");
         ++out.wall_faces[p];
         continue;
       }

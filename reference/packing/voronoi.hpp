@@ -34,8 +34,10 @@
 //   Periodic axes: images of all spheres shifted by +-L along each periodic axis are added to
 // the triangulation; cells are computed for the originals only and are not clipped along a
 // periodic axis (centres are wrapped into [lo, hi)); their volumes still add up to the box
-// volume (volume_error reports the check). Valid while a cell is shorter than the period,
-// which holds for any box of a few diameters.
+// volume (volume_error reports the check). The sphere's own images bound its cell within L/2
+// of the centre and every copy within one period of it is present, so the cells are exact for
+// equal radii and for radius differences small against L (a cell reaching the extended clip box
+// along a periodic axis is reported as an error; it cannot happen for L >= 2 r_max and equal radii).
 //   Hidden spheres (possible only with strongly overlapping unequal spheres: a sphere whose
 // power cell is empty) get V_cell = 0, porosity NaN, hidden = 1 and are left out of the
 // summaries.
@@ -79,8 +81,8 @@ struct PowerCells {
 
 // The power cells of n spheres in the box (model above). Throws std::invalid_argument (naming
 // the particle index) for a non-positive or non-finite radius, a non-finite centre, a centre
-// outside the box along a non-periodic axis, an empty box, or a periodic axis shorter than
-// 2 r_max. histogram_bins >= 1.
+// outside the box along a non-periodic axis, an empty box, a periodic axis shorter than
+// 2 r_max, or a cell not bounded by the periodic images. histogram_bins >= 1.
 PowerCells power_cells(std::size_t n, const double* x, const double* y, const double* z, const double* r,
                        const StatsBox& box, int histogram_bins = 20);
 

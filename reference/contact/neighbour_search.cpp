@@ -84,12 +84,15 @@ ContactList find_contacts_cell_list(std::size_t n, const double* x, const double
     const double max_cells = std::max(8.0 * double(n), 64.0);
     long nc[3];
     for (;;) {
-      double total = 1.0;
+      double total = 1.0, q[3];
       for (int a = 0; a < 3; ++a) {
-        nc[a] = std::max(1L, long(std::floor((hi[a] - lo[a]) / h)));
-        total *= double(nc[a]);
+        q[a] = std::max(1.0, std::floor((hi[a] - lo[a]) / h));
+        total *= q[a];
       }
-      if (total <= max_cells) break;
+      if (total <= max_cells) {
+        for (int a = 0; a < 3; ++a) nc[a] = long(q[a]);  // <= max_cells: no overflow
+        break;
+      }
       h *= std::cbrt(total / max_cells) * 1.01;  // coarser cells: still >= reach
     }
     // Cell of each particle; cells of side (hi - lo) / nc >= h (floor above), index clamped.

@@ -344,6 +344,13 @@ TEST_CASE("fast contact searches give find_contacts' list bit for bit", "[vorono
       CHECK(same(find_contacts_fast(s.size(), s.x.data(), s.y.data(), s.z.data(), s.r.data(), {}, cs), ref));
       CHECK(same(find_contacts_kd_tree(s.size(), s.x.data(), s.y.data(), s.z.data(), s.r.data(), {}, cs), ref));
     }
+    {  // a far outlier: the grid is coarsened to max(8 N, 64) cells (one cell holds the cluster)
+      Spheres t = random_packing(200, box, 0.005, 0.01, 0.15, 5);
+      t.add(1e7, -3e6, 0.0, 0.01);
+      const ContactList ref = find_contacts(t.size(), t.x.data(), t.y.data(), t.z.data(), t.r.data(), walls, {});
+      CHECK(same(find_contacts_fast(t.size(), t.x.data(), t.y.data(), t.z.data(), t.r.data(), walls, {}), ref));
+      CHECK(same(find_contacts_kd_tree(t.size(), t.x.data(), t.y.data(), t.z.data(), t.r.data(), walls, {}), ref));
+    }
     CHECK(find_contacts_fast(0, nullptr, nullptr, nullptr, nullptr, walls, {}).size() == 0);
     CHECK(find_contacts_fast(1, s.x.data(), s.y.data(), s.z.data(), s.r.data(), {}, {}).size() == 0);
     s.x[3] = std::numeric_limits<double>::quiet_NaN();

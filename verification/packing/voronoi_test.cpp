@@ -504,3 +504,24 @@ TEST_CASE("random polydisperse overlapping spheres: cells and solids against bru
     }
   }
 }
+
+TEST_CASE("why the search does not use triangulation edges: a contact within the gap need not share a face", "[voronoi][search]") {
+  // docs/packing_stats.md: radius-1 spheres at (+-1.5, 0, 0) (gap 1) and a radius-0.5 sphere at
+  // the origin touching both. On the outer pair's radical plane x = 0 the middle sphere's power
+  // rho^2 - 0.25 is below theirs, 1.25 + rho^2: the outer cells share no face (no edge of the
+  // regular triangulation), yet the pair is a contact for a gap tolerance > 1.
+  Spheres s;
+  s.add(-1.5, 0, 0, 1.0);
+  s.add(1.5, 0, 0, 1.0);
+  s.add(0, 0, 0, 0.5);
+  StatsBox box;
+  box.lo = {-3, -3, -3};
+  box.hi = {3, 3, 3};
+  const PowerCells c = cells_of(s, box);
+  CHECK(c.faces[0] == 1);  // only the middle sphere
+  CHECK(c.faces[1] == 1);
+  CHECK(c.faces[2] == 2);
+  const granrad::ContactList l = granrad::find_contacts(3, s.x.data(), s.y.data(), s.z.data(), s.r.data(), {}, {1.01, -1, 0});
+  REQUIRE(l.size() == 3);
+  CHECK((l.i[0] == 0 && l.j[0] == 1));  // the outer pair is a contact
+}

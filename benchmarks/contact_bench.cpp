@@ -1,19 +1,30 @@
 // Contact conduction throughput: contacts per second of ContactConduction::heat_rates() for the
 // reference (reference/contact/contact_network, serial scatter over contacts) and the OpenMP
-// kernel (kernels/contact/contact_conduction_omp, CSR gather over particles) at 1 and 2 threads,
-// side by side in one run.
+// kernel (kernels/contact/contact_conduction_omp, sliced-ELLPACK gather over rows) at 1 and 2
+// threads, side by side in one run.
 //
-// Cases: seeded random networks of 5000 particles / 15000 contacts and (unless --quick) 50000 /
-// 150000 (3 walls, ~5% wall contacts; random indices, i.e. no locality: a pessimistic memory
-// pattern compared with a spatially sorted packing). Every timed run calls heat_rates()
-// `calls` times (calls chosen so a run is 1.5e8 contact evaluations) on the same inputs. The
-// kernel's CSR is built once, outside the timing (setup cost, like the contact search).
+// Cases (each at two sizes; --quick: the small one only):
+//   random_*  seeded random networks, 5000 particles / 15000 contacts and 50000 / 150000, 3 walls,
+//             ~5% wall contacts; random indices, i.e. no locality (pessimistic memory pattern).
+//   lattice_* a spatially local packing: spheres on a jittered simple cubic lattice of 17^3 and
+//             37^3 sites (4913 and 50653 particles) in a box, numbered in lattice order, radii
+//             0.50-0.54 of the spacing, centres jittered by +-3% of it; contacts from the
+//             reference's find_contacts (the six box faces as walls; ~14000 and ~141000 contacts,
+//             coordination ~5.4 from 6 face neighbours minus gaps), then every wall contact given
+//             its own wall (n_walls = wall contacts, as the integration will do for walls with
+//             temperature profiles).
+// Every timed run calls heat_rates() `calls` times (calls chosen so a run is 1.5e8 contact
+// evaluations) on the same inputs, with the wall output. The kernel's layout is built once,
+// outside the timing (setup cost, like the contact search); its cost is reported separately.
 //
 // Method: one untimed warm-up run per configuration, then `--repeats` rounds, each timing every
 // configuration once (interleaved). Reported: the best (minimum) time of the rounds.
 //   contacts_per_s = contacts * calls / seconds
 //   speedup        = contacts_per_s / contacts_per_s of the reference, same case
-//   error          = max |Q - Q_ref| / max |Q_ref| over particles (expected 0: bitwise)
+//   error          = max |Q - Q_ref| / max |Q_ref| over particles and walls (expected 0: bitwise)
+// Row backend "openmp_setup": seconds = best time of constructing ContactConductionOmp (serial),
+// contacts_per_s = contacts / seconds, speedup = that time in reference heat_rates() calls,
+// error = the layout's padding ratio (slots / (2 contacts)).
 // CSV rows on stdout; progress on stderr only when stderr is a terminal.
 #include <unistd.h>
 
@@ -36,22 +47,40 @@
 namespace {
 
 constexpr double evaluations_per_run = 1.5e8;
-constexpr std::size_t n_walls = 3;
 
 struct Network {
+  std::string name;
   granrad::ContactList list;
   std::vector<double> T, Tw;
 };
 
-Network make_network(std::size_t n, std::size_t m) {
+std::string case_name(const char* kind, const granrad::ContactList& c) {
+  return std::string(kind) + "_" + std::to_string(c.n_particles) + "p_" + std::to_string(c.size()) + "c";
+}
+
+// Random temperatures and the model's conductances (one material, gas layer on).
+void finish(Network& net, std::mt19937& gen) {
+  std::uniform_real_distribution<double> Td(300.0, 1300.0);
+  std::vector<double> k(net.list.n_particles, 30.0), kw(net.list.n_walls, 15.0);
+  granrad::ContactConductanceModel model;
+  model.k_gas = 0.06;
+  granrad::set_conductances(net.list, k.data(), kw.data(), model);
+  net.T.resize(net.list.n_particles);
+  net.Tw.resize(net.list.n_walls);
+  for (double& t : net.T) t = Td(gen);
+  for (double& t : net.Tw) t = Td(gen);
+}
+
+Network random_network(std::size_t n, std::size_t m) {
   using granrad::ContactList;
+  constexpr int walls = 3;
   std::mt19937 gen(20261213u + unsigned(n));
-  std::uniform_int_distribution<int> pd(0, int(n) - 1), wd(0, int(n_walls) - 1), wall(0, 19);
-  std::uniform_real_distribution<double> rd(0.002, 0.03), dd(1e-7, 2e-5), Td(300.0, 1300.0);
+  std::uniform_int_distribution<int> pd(0, int(n) - 1), wd(0, walls - 1), wall(0, 19);
+  std::uniform_real_distribution<double> rd(0.002, 0.03), dd(1e-7, 2e-5);
   Network net;
   net.list.n_particles = n;
-  net.list.n_walls = n_walls;
-  std::vector<double> R(n), k(n, 30.0), kw(n_walls, 15.0);
+  net.list.n_walls = walls;
+  std::vector<double> R(n);
   for (double& r : R) r = rd(gen);
   for (std::size_t c = 0; c < m; ++c) {
     const int i = pd(gen);
@@ -61,13 +90,41 @@ Network make_network(std::size_t n, std::size_t m) {
     const double Ri = R[std::size_t(i)];
     net.list.add(i, j, dd(gen), to_wall ? Ri : Ri * R[std::size_t(j)] / (Ri + R[std::size_t(j)]));
   }
-  granrad::ContactConductanceModel model;
-  model.k_gas = 0.06;
-  granrad::set_conductances(net.list, k.data(), kw.data(), model);
-  net.T.resize(n);
-  net.Tw.resize(n_walls);
-  for (double& t : net.T) t = Td(gen);
-  for (double& t : net.Tw) t = Td(gen);
+  finish(net, gen);
+  net.name = case_name("random", net.list);
+  return net;
+}
+
+// Jittered simple cubic lattice of L^3 spheres in the box [0, L s]^3 (see the file comment).
+Network lattice_network(int L) {
+  using granrad::ContactList;
+  const double s = 0.01;  // lattice spacing [m]
+  std::mt19937 gen(7u + unsigned(L));
+  std::uniform_real_distribution<double> jd(-0.03 * s, 0.03 * s), rd(0.50 * s, 0.54 * s);
+  const std::size_t n = std::size_t(L) * std::size_t(L) * std::size_t(L);
+  std::vector<double> x(n), y(n), z(n), r(n);
+  for (int c = 0; c < L; ++c)
+    for (int b = 0; b < L; ++b)
+      for (int a = 0; a < L; ++a) {
+        const std::size_t p = (std::size_t(c) * std::size_t(L) + std::size_t(b)) * std::size_t(L) + std::size_t(a);
+        x[p] = (a + 0.5) * s + jd(gen);
+        y[p] = (b + 0.5) * s + jd(gen);
+        z[p] = (c + 0.5) * s + jd(gen);
+        r[p] = rd(gen);
+      }
+  std::vector<granrad::PlaneWall> walls;
+  for (int axis = 0; axis < 3; ++axis) {
+    walls.push_back({axis, 0.0, +1});
+    walls.push_back({axis, L * s, -1});
+  }
+  Network net;
+  net.list = granrad::find_contacts(n, x.data(), y.data(), z.data(), r.data(), walls, granrad::ContactSearch{});
+  int per_contact = 0;  // each wall contact its own wall (a temperature per contact point)
+  for (int& j : net.list.j)
+    if (j < 0) j = ContactList::wall_ref(per_contact++);
+  net.list.n_walls = std::size_t(per_contact);
+  finish(net, gen);
+  net.name = case_name("lattice", net.list);
   return net;
 }
 
@@ -80,14 +137,15 @@ struct Row {
   Config cfg;
   int threads_in_force = 1;
   double best = std::numeric_limits<double>::infinity();
-  std::vector<double> Q;
+  std::vector<double> Q;  // particles then walls, of the last run
 };
 
 double timed_run(const granrad::ContactConduction& model, const Network& net, int calls, Row& row) {
   row.threads_in_force = row.cfg.backend == "reference" ? 1 : granrad::set_kernel_threads(row.cfg.threads);
-  std::vector<double> Q(net.list.n_particles), Qw(n_walls);
+  const std::size_t np = net.list.n_particles;
+  std::vector<double> Q(np + net.list.n_walls);
   const auto t0 = std::chrono::steady_clock::now();
-  for (int s = 0; s < calls; ++s) model.heat_rates(net.T.data(), net.Tw.data(), Q.data(), Qw.data());
+  for (int s = 0; s < calls; ++s) model.heat_rates(net.T.data(), net.Tw.data(), Q.data(), Q.data() + np);
   const auto t1 = std::chrono::steady_clock::now();
   row.Q = std::move(Q);
   return std::chrono::duration<double>(t1 - t0).count();
@@ -111,20 +169,30 @@ int main(int argc, char** argv) {
   bool quick = false;
   app.add_option("--repeats", repeats, "timed rounds per configuration (best of N is reported)")
       ->check(CLI::PositiveNumber);
-  app.add_flag("--quick", quick, "only the 5000-particle case");
+  app.add_flag("--quick", quick, "only the small cases (about 5000 particles)");
   CLI11_PARSE(app, argc, argv);
   const bool tty = isatty(STDERR_FILENO) != 0;
 
   try {
-    std::vector<std::pair<std::size_t, std::size_t>> sizes = {{5000, 15000}};
-    if (!quick) sizes.push_back({50000, 150000});
+    std::vector<Network (*)()> makers = {[] { return random_network(5000, 15000); }, [] { return lattice_network(17); }};
+    if (!quick) {
+      makers.push_back([] { return random_network(50000, 150000); });
+      makers.push_back([] { return lattice_network(37); });
+    }
     const std::vector<Config> configs = {{"reference", 1}, {"openmp", 1}, {"openmp", 2}};
-    std::printf("case,backend,threads,contacts,seconds,contacts_per_s,speedup,error,git\n");
-    for (const auto& [n, m] : sizes) {
-      const Network net = make_network(n, m);
+    std::printf("case,backend,threads,particles,walls,contacts,seconds,contacts_per_s,speedup,error,git\n");
+    for (auto make : makers) {
+      const Network net = make();
+      const std::string& name = net.name;
+      const std::size_t m = net.list.size();
       const int calls = std::max(1, int(std::lround(evaluations_per_run / double(m))));
-      const std::string name = "random_" + std::to_string(n) + "p_" + std::to_string(m) + "c";
       const granrad::ContactConduction ref(net.list);
+      double setup = std::numeric_limits<double>::infinity();
+      for (int r = 0; r < std::max(3, repeats); ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const granrad::ContactConductionOmp probe(net.list);
+        setup = std::min(setup, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      }
       const granrad::ContactConductionOmp omp(net.list);
       std::vector<Row> rows(configs.size());
       auto model_of = [&](const Config& c) -> const granrad::ContactConduction& {
@@ -145,12 +213,18 @@ int main(int argc, char** argv) {
         }
       const double work = double(m) * calls;
       const double ref_cps = work / rows[0].best;
+      auto prefix = [&](const char* backend, int threads) {
+        std::printf("%s,%s,%d,%zu,%zu,%zu,", name.c_str(), backend, threads, net.list.n_particles, net.list.n_walls, m);
+      };
       for (const Row& w : rows) {
         const double cps = work / w.best;
-        std::printf("%s,%s,%d,%zu,%.6f,%.4e,%.3f,%.3e,%s\n", name.c_str(), w.cfg.backend.c_str(), w.threads_in_force,
-                    m, w.best, cps, cps / ref_cps, max_rel_diff(w.Q, rows[0].Q), GRANRAD_GIT);
-        std::fflush(stdout);
+        prefix(w.cfg.backend.c_str(), w.threads_in_force);
+        std::printf("%.6f,%.4e,%.3f,%.3e,%s\n", w.best, cps, cps / ref_cps, max_rel_diff(w.Q, rows[0].Q), GRANRAD_GIT);
       }
+      prefix("openmp_setup", 1);
+      std::printf("%.6f,%.4e,%.3f,%.3f,%s\n", setup, double(m) / setup, setup / (rows[0].best / calls),
+                  omp.padding_ratio(), GRANRAD_GIT);
+      std::fflush(stdout);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "contact_bench: %s\n", e.what());

@@ -1,16 +1,21 @@
 // Reference and kernels stay equal (issue 4): the OpenMP contact-conduction kernel
-// (kernels/contact/contact_conduction_omp, a particle-centric gather over a CSR adjacency) gives
-// the reference's heat rates (particles and walls) to 1e-12 relative on seeded random contact
-// networks, for 1 and 2 threads, and is deterministic at a fixed thread count. By construction it
-// is bitwise equal (each row sums the same terms H (T_other - T_self) in the reference's contact
-// order; see the kernel's header), so without FMA contraction the checks also assert exact
-// equality.
+// (kernels/contact/contact_conduction_omp, a row gather in a sliced-ELLPACK layout) gives the
+// reference's heat rates (particles and walls) to 1e-12 relative on seeded random contact
+// networks, for 1 and 2 threads, including a network where every wall contact has its own wall
+// (n_walls ~ wall contacts, as the integration will use), rows much longer than the rest, and
+// contactless particles; and it is deterministic. By construction it is bitwise equal (each row
+// sums the same terms H (T_other - T_self) in the reference's contact order, the padding adds
+// exact zeros; see the kernel's header), so without FMA contraction the checks assert exact
+// equality. The 1e-12 bound (relative to the largest heat rate) is the issue's requirement; it is
+// what remains asserted when FMA contraction makes the two loops round differently (then about
+// 1e-16 per term).
 #include <catch2/catch.hpp>
 
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -52,6 +57,20 @@ Network random_network(std::size_t n, std::size_t m, std::size_t n_walls, unsign
   net.T.resize(n);
   net.Tw.resize(n_walls);
   for (double& t : net.T) t = Td(gen);
+  for (double& t : net.Tw) t = Td(gen);
+  return net;
+}
+
+// Every wall contact gets a wall of its own (n_walls = number of wall contacts), each with its own
+// temperature: the integration's encoding of walls with temperature profiles.
+Network per_contact_walls(Network net, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> Td(300.0, 1300.0);
+  int walls = 0;
+  for (int& j : net.list.j)
+    if (j < 0) j = ContactList::wall_ref(walls++);
+  net.list.n_walls = std::size_t(walls);
+  net.Tw.resize(std::size_t(walls));
   for (double& t : net.Tw) t = Td(gen);
   return net;
 }
@@ -124,10 +143,11 @@ TEST_CASE("openmp contact kernel: particles without contacts, an empty network",
 }
 
 TEST_CASE("openmp contact kernel is deterministic at a fixed thread count", "[equivalence][contact]") {
-  const Network net = random_network(5000, 15000, 2, 99);
+  const Network net = per_contact_walls(random_network(5000, 15000, 2, 99), 7);
+  const std::size_t nw = net.list.n_walls;
   omp_set_num_threads(2);
   ContactConductionOmp k1(net.list), k2(net.list);
-  std::vector<double> a(5000), b(5000), aw(2), bw(2);
+  std::vector<double> a(5000), b(5000), aw(nw), bw(nw);
   k1.heat_rates(net.T.data(), net.Tw.data(), a.data(), aw.data());
   k2.heat_rates(net.T.data(), net.Tw.data(), b.data(), bw.data());
   CHECK(a == b);  // bitwise
@@ -135,7 +155,68 @@ TEST_CASE("openmp contact kernel is deterministic at a fixed thread count", "[eq
   k1.heat_rates(net.T.data(), net.Tw.data(), b.data(), bw.data());  // repeated call, same object
   CHECK(a == b);
   CHECK(aw == bw);
-  omp_set_num_threads(1);
-  k1.heat_rates(net.T.data(), net.Tw.data(), b.data(), bw.data());  // and across thread counts
-  CHECK(a == b);
+  for (int threads : {1, 3}) {  // and across thread counts (3: more threads than cores)
+    omp_set_num_threads(threads);
+    k1.heat_rates(net.T.data(), net.Tw.data(), b.data(), bw.data());
+    CHECK(a == b);
+    CHECK(aw == bw);
+  }
+}
+
+TEST_CASE("openmp contact kernel: every wall contact its own wall", "[equivalence][contact]") {
+  // 50000 particles, 150000 contacts, ~7500 walls of one contact each (length-1 rows), plus 40
+  // extra contacts of particle 17 (a hub: one row far longer than its neighbours, padded chunk).
+  const int threads = GENERATE(1, 2);
+  INFO(threads << " thread(s)");
+  Network net = per_contact_walls(random_network(50000, 150000, 3, 31), 11);
+  for (int c = 0; c < 40; ++c) net.list.add(17, (c * 7919) % 50000 == 17 ? 18 : (c * 7919) % 50000, 1e-5, 0.01);
+  for (std::size_t c = net.list.H.size() - 40; c < net.list.H.size(); ++c) net.list.H[c] = 0.5 + 0.01 * double(c % 13);
+  const std::size_t np = net.list.n_particles, nw = net.list.n_walls;
+  REQUIRE(nw > 5000);
+  ContactConduction ref(net.list);
+  std::vector<double> Qr(np), Qwr(nw), Qk(np, -1.0), Qwk(nw, -1.0);
+  ref.heat_rates(net.T.data(), net.Tw.data(), Qr.data(), Qwr.data());
+  omp_set_num_threads(threads);
+  ContactConductionOmp omp(net.list);
+  CHECK(omp.padding_ratio() < 1.5);  // the length sort keeps the padding small (layout sanity)
+  omp.heat_rates(net.T.data(), net.Tw.data(), Qk.data(), Qwk.data());
+  CHECK(max_rel_diff(Qk, Qr) <= 1e-12);
+  CHECK(max_rel_diff(Qwk, Qwr) <= 1e-12);
+  if (expect_bitwise) {
+    CHECK(Qk == Qr);
+    CHECK(Qwk == Qwr);
+  }
+  std::vector<double> Qn(np);
+  omp.heat_rates(net.T.data(), net.Tw.data(), Qn.data());  // wall rows skipped, particles unchanged
+  CHECK(Qn == Qk);
+}
+
+TEST_CASE("openmp contact kernel: a contactless particle gets exactly 0 whatever its temperature",
+          "[equivalence][contact]") {
+  // The kernel pads short rows with H = 0 terms; a row without contacts must not read its
+  // temperature at all (the header's claim), so even a NaN or an infinite T gives 0 there.
+  omp_set_num_threads(2);
+  Network net = random_network(2000, 3000, 1, 3);  // ~15% of the particles without contacts
+  std::vector<int> count(2000, 0);
+  for (std::size_t c = 0; c < net.list.size(); ++c) {
+    ++count[std::size_t(net.list.i[c])];
+    if (net.list.j[c] >= 0) ++count[std::size_t(net.list.j[c])];
+  }
+  std::vector<std::size_t> isolated;
+  for (std::size_t p = 0; p < 2000; ++p)
+    if (count[p] == 0) isolated.push_back(p);
+  REQUIRE(isolated.size() > 50);
+  for (std::size_t k = 0; k < isolated.size(); ++k)
+    net.T[isolated[k]] = k % 2 ? std::numeric_limits<double>::quiet_NaN() : std::numeric_limits<double>::infinity();
+  ContactConduction ref(net.list);
+  ContactConductionOmp omp(net.list);
+  std::vector<double> Qr(2000), Qk(2000, 5.0), Qwr(1), Qwk(1);
+  ref.heat_rates(net.T.data(), net.Tw.data(), Qr.data(), Qwr.data());
+  omp.heat_rates(net.T.data(), net.Tw.data(), Qk.data(), Qwk.data());
+  for (std::size_t p : isolated) CHECK(Qk[p] == 0.0);
+  CHECK(max_rel_diff(Qk, Qr) <= 1e-12);  // the other rows only read finite temperatures
+  if (expect_bitwise) {
+    CHECK(Qk == Qr);
+    CHECK(Qwk == Qwr);
+  }
 }

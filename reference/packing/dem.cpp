@@ -468,7 +468,8 @@ double DemSystem::potential_energy() const {
   return settle(spec, sys);
 }
 
-Bed settle(const PackSpec& spec, DemSystem& sys) {
+Bed settle(const PackSpec& spec, DemSystem& sys, const std::function<void(const DemSystem&, double)>& progress,
+           long long every) {
   const double R = spec.radius;
   const double unit = sys.mass() * spec.gravity * R;
   double top = 0;
@@ -480,6 +481,7 @@ Bed settle(const PackSpec& spec, DemSystem& sys) {
     sys.step();
     ke = sys.translational_energy() / double(sys.size()) / unit;
     quiet = sys.time() > t_fall && ke < spec.ke_threshold ? quiet + 1 : 0;
+    if (progress && every > 0 && sys.steps() % every == 0) progress(sys, ke);
     if (quiet >= spec.settle_steps) break;
     if (sys.time() > spec.max_time) {
       std::ostringstream m;

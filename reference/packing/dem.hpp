@@ -22,6 +22,7 @@
 // (kernels/packing/dem_omp.hpp), which overrides only DemSystem::compute_forces().
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -177,8 +178,11 @@ class DemSystem {
 // kernels/packing/dem_omp.cpp, which also knows "openmp" (the one here is a weak symbol, since
 // `granrad pack` selects the backend from the PACK.toml alone, without a registration call).
 Bed settle(const PackSpec& spec);
-// The same on a given system (built from spec, not yet stepped).
-Bed settle(const PackSpec& spec, DemSystem& sys);
+// The same on a given system (built from spec, not yet stepped); `progress`, if set, is called
+// every `every` steps with the system and the current mean translational kinetic energy per
+// particle in m g R (long runs: benchmarks and scripts).
+Bed settle(const PackSpec& spec, DemSystem& sys, const std::function<void(const DemSystem&, double)>& progress = {},
+           long long every = 10000);
 // Seeded random removal down to `keep` spheres (order of the survivors kept; contacts of
 // removed spheres dropped, survivors renumbered).
 Bed thin(const Bed& bed, int keep, std::uint64_t seed);

@@ -1,14 +1,18 @@
 // Tests of the DEM packing generator (reference/packing/dem.hpp, docs/packing.md): the
 // restitution the Tsuji damping implies, energy decay, settling, the Hertz static force,
-// determinism, thinning, the PACK.toml reader and `granrad pack`.
+// determinism, periodic axes (contacts across the boundary, momentum), thinning, the PACK.toml
+// reader and `granrad pack`, the generated beds. Reference against the OpenMP kernel:
+// verification/equivalence/dem_equivalence_test.cpp.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "reference/cli/cli.hpp"
+#include "kernels/packing/dem_omp.hpp"
 #include "reference/core/error.hpp"
 #include "reference/packing/dem.hpp"
 #include "reference/particles/particle_set.hpp"
@@ -219,6 +223,126 @@ TEST_CASE("Same seed, same files; another seed, another bed; periodic axes wrap"
   CHECK(packing_text(settle(s)) != a);
 }
 
+TEST_CASE("Spheres crossing the periodic boundary keep their contacts and springs", "[dem]") {
+  // A ring of 4 touching spheres closing on itself through the periodic x axis (period 4 (2R -
+  // delta), every contact compressed by delta = 2e-5 m, so they stay in contact), floating (no
+  // gravity), moving along +x at 0.15 m/s with alternating y velocities that load the tangential
+  // springs of the contacts (mu = 0.5): the spheres cross x = L. The run is repeated with the
+  // ring shifted by L/2 (other crossing times): the physics is translation invariant, so the two
+  // agree to round-off (the shifted coordinates round differently; 1e-9 leaves ~1e6 for its
+  // growth over 4000 steps of this small, non-chaotic system).
+  PackSpec s = soft_spec(4, 0.03);
+  const double R = s.radius, gap = 2 * R - 2e-5, L = 4 * gap;
+  s.hi[0] = L;
+  s.periodic = {true, false, false};
+  s.gravity = 1e-30;
+  const double Es = s.material.young / (2 * (1 - s.material.poisson * s.material.poisson));
+  auto run = [&](double shift, int& min_pairs, std::size_t& min_springs, int& crossings) {
+    DemSystem sys(s);
+    std::vector<std::array<double, 3>> x, v;
+    for (int p = 0; p < 4; ++p) {
+      const double xp = shift + (p + 0.5) * gap;
+      x.push_back({xp - L * std::floor(xp / L), 0.015, 0.1});
+      v.push_back({0.15, p % 2 ? 0.01 : -0.01, 0});
+    }
+    sys.set_dt(hertz_contact_time(sys.mass() / 2, R / 2, Es, 0.3) / 50);
+    sys.set_particles(x, v);
+    min_pairs = 4;
+    min_springs = 4;
+    crossings = 0;
+    for (int n = 0; n < 4000; ++n) {
+      std::vector<double> before;
+      for (std::size_t p = 0; p < 4; ++p) before.push_back(sys.position(p)[0]);
+      sys.step();
+      int pairs = 0;
+      for (const auto& c : sys.contacts()) pairs += c.j >= 0;
+      min_pairs = std::min(min_pairs, pairs);
+      min_springs = std::min(min_springs, sys.spring_count());
+      for (std::size_t p = 0; p < 4; ++p) crossings += sys.position(p)[0] < before[p] - L / 2;
+    }
+    return sys;
+  };
+  int pairs_a, pairs_b, cross_a, cross_b;
+  std::size_t springs_a, springs_b;
+  const DemSystem a = run(0, pairs_a, springs_a, cross_a), b = run(L / 2, pairs_b, springs_b, cross_b);
+  INFO("dt " << a.dt() << ", time " << a.time() << ", x0 " << a.position(0)[0] << ", crossings " << cross_a << " / " << cross_b);
+  CHECK(cross_a >= 1);
+  CHECK(cross_b >= 1);
+  CHECK(pairs_a == 4);  // all 4 ring contacts held at every step
+  CHECK(pairs_b == 4);
+  CHECK(springs_a == 4);  // 4 pair springs, never reset
+  CHECK(springs_b == 4);
+  for (std::size_t p = 0; p < 4; ++p)
+    for (int k = 0; k < 3; ++k) {
+      double dx = a.position(p)[k] - b.position(p)[k] + (k == 0 ? L / 2 : 0.0);
+      if (k == 0) dx -= L * std::round(dx / L);
+      CHECK(std::abs(dx) < 1e-9);
+      CHECK(a.velocity(p)[k] == Approx(b.velocity(p)[k]).margin(1e-9));
+      CHECK(a.spin(p)[k] == Approx(b.spin(p)[k]).margin(1e-9 / R));
+    }
+}
+
+TEST_CASE("Momentum is conserved in a closed periodic system, reference and kernel", "[dem]") {
+  // 20 spheres colliding in a box periodic along x and y, no gravity, away from the floor: no
+  // external force, so sum m v is constant. Pair forces are applied as +f and -f of one value;
+  // what remains is the rounding of v += F dt / m per sphere, ~1e-16 of sum m |v| per step, so
+  // 1e-12 over 2000 steps.
+  PackSpec s = soft_spec(20, 0.03);
+  s.periodic = {true, true, false};
+  s.gravity = 1e-30;
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> px(0.0, 0.03), pz(0.08, 0.12), pv(-0.2, 0.2);
+  std::vector<std::array<double, 3>> x, v;
+  while (x.size() < 20) {
+    const std::array<double, 3> p{px(gen), px(gen), pz(gen)};
+    bool free = true;
+    for (const auto& q : x) {
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        double d = p[k] - q[k];
+        if (k < 2) d -= 0.03 * std::round(d / 0.03);
+        d2 += d * d;
+      }
+      free = free && d2 > 4.2 * s.radius * s.radius;
+    }
+    if (free) {
+      x.push_back(p);
+      v.push_back({pv(gen), pv(gen), pv(gen)});
+    }
+  }
+  DemSystem ref(s);
+  ref.set_particles(x, v);
+  const double Es = s.material.young / (2 * (1 - s.material.poisson * s.material.poisson));
+  ref.set_dt(hertz_contact_time(ref.mass() / 2, s.radius / 2, Es, 0.5) / 50);
+  DemSystemOmp ker(ref, 2);
+  for (DemSystem* sys : {&ref, static_cast<DemSystem*>(&ker)}) {
+    auto momentum = [&](std::array<double, 3>& P) {
+      double scale = 0;
+      P = {0, 0, 0};
+      for (std::size_t p = 0; p < sys->size(); ++p)
+        for (int k = 0; k < 3; ++k) {
+          P[k] += sys->mass() * sys->velocity(p)[k];
+          scale += sys->mass() * std::abs(sys->velocity(p)[k]);
+        }
+      return scale;
+    };
+    std::array<double, 3> P0, P;
+    const double scale = momentum(P0);
+    std::size_t most = 0;
+    double zmin = 1;
+    for (int n = 0; n < 2000; ++n) {
+      sys->step();
+      most = std::max(most, sys->spring_count());
+      for (std::size_t p = 0; p < sys->size(); ++p) zmin = std::min(zmin, sys->position(p)[2]);
+    }
+    momentum(P);
+    INFO("most contacts at once " << most << ", lowest centre " << zmin << " m");
+    CHECK(most >= 2);                  // the spheres did collide
+    CHECK(zmin > 2 * s.radius);        // and never reached the floor (closed system)
+    for (int k = 0; k < 3; ++k) CHECK(std::abs(P[k] - P0[k]) < 1e-12 * scale);
+  }
+}
+
 TEST_CASE("Thinning keeps the requested count, is seeded, and renumbers contacts", "[dem]") {
   PackSpec s = soft_spec(60, 0.03);
   const Bed bed = settle(s);
@@ -281,6 +405,13 @@ TEST_CASE("PACK.toml is read strictly", "[dem]") {
   CHECK(fails(std::string(good_pack).replace(t.find("periodic = \"x\""), 14, "periodic = \"z\""), "box.periodic"));
   CHECK(fails(std::string(good_pack).replace(t.find("restitution = 0.5"), 17, "restitution = 1.5"), "material.restitution"));
   CHECK(fails(std::string(good_pack).replace(t.find("count = 20"), 10, "count = 0"), "count"));
+  // The force-loop backend ([settle] backend, threads; docs/packing.md).
+  CHECK(parse_pack_text(t + "backend = \"openmp\"\nthreads = 2\n", "p.toml").threads == 2);
+  CHECK(parse_pack_text(t + "backend = \"openmp\"\n", "p.toml").backend == "openmp");
+  CHECK(parse_pack_text(t, "p.toml").backend == "reference");
+  CHECK(fails(t + "backend = \"cuda\"\n", "settle.backend"));
+  CHECK(fails(t + "threads = 2\n", "settle.threads"));  // only with backend = "openmp"
+  CHECK(fails(t + "backend = \"openmp\"\nthreads = 0\n", "settle.threads"));
 }
 
 TEST_CASE("granrad pack writes the packing and its contacts, readable as a packing CSV", "[dem]") {

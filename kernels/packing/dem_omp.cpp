@@ -14,68 +14,104 @@ DemSystemOmp::DemSystemOmp(const DemSystem& state, int threads)
     : DemSystem(state), threads_(threads > 0 ? threads : omp_get_max_threads()) {}
 
 void DemSystemOmp::compute_forces(std::vector<V3>& F, std::vector<V3>& T, std::vector<Spring>& next) {
-  const long long N = (long long)x_.size();
+  const std::size_t N = x_.size();
   const Cells cl = build_cells();
   const V3 g = gravity_force();
-  std::vector<std::vector<Spring>> part(static_cast<std::size_t>(threads_));
-#pragma omp parallel num_threads(threads_)
+  const int nt = threads_;
+  // One contact as computed by its owner (the lower index i): partner j (>= 0 a sphere j > i,
+  // < 0 a wall), the force f on the partner side (pair) or on i (wall), and the torque t.
+  struct Rec {
+    int j;
+    V3 f, t;
+  };
+  std::vector<std::vector<Rec>> recs(static_cast<std::size_t>(nt));
+  std::vector<std::vector<Spring>> part(static_cast<std::size_t>(nt));
+  std::vector<const Rec*> own_begin(N + 1), incoming;
+  std::vector<std::size_t> own_count(N), in_start(N + 1);
+  std::vector<int> block_first(static_cast<std::size_t>(nt) + 1);
+  for (int b = 0; b <= nt; ++b) block_first[std::size_t(b)] = int(N * std::size_t(b) / std::size_t(nt));
+#pragma omp parallel num_threads(nt)
   {
-    std::vector<Spring>& mine = part[std::size_t(omp_get_thread_num())];
-    mine.reserve(springs_.size() / std::size_t(threads_) + 16);
-    std::vector<int> lower;  // neighbours p < i in contact candidates, sorted
+    const int b = omp_get_thread_num();
+    const std::size_t i0 = std::size_t(block_first[std::size_t(b)]), i1 = std::size_t(block_first[std::size_t(b) + 1]);
+    std::vector<Rec>& mine = recs[std::size_t(b)];
+    std::vector<Spring>& springs = part[std::size_t(b)];
+    mine.reserve(4 * (i1 - i0) + 16);
+    springs.reserve(4 * (i1 - i0) + 16);
     V3 f, t;
     Spring s;
-#pragma omp for schedule(static)
-    for (long long ii = 0; ii < N; ++ii) {
-      const std::size_t i = std::size_t(ii);
-      V3 Fi = g, Ti{};
-      int nb[27];
-      const int nn = neighbour_cells(cl, x_[i], nb);
-      // Pairs (p, i), p < i, in increasing p: the force on the "j" side of pair_contact(p, i).
-      lower.clear();
-      for (int k = 0; k < nn; ++k)
-        for (int q = cl.start[nb[k]]; q < cl.start[nb[k] + 1]; ++q)
-          if (std::size_t(cl.items[q]) < i) lower.push_back(cl.items[q]);
-      std::sort(lower.begin(), lower.end());
-      for (int p : lower)
-        if (pair_contact(std::size_t(p), i, f, t, s))
-          for (int b = 0; b < 3; ++b) {
-            Fi[b] += f[b];
-            Ti[b] += t[b];
-          }
-      const std::size_t first = mine.size();
+    // Phase 1: each contact once, by its owner, in the reference's order (walls, then the pairs
+    // j > i in increasing cell index); springs stored by the owner.
+    std::vector<std::size_t> first(i1 - i0 + 1);
+    for (std::size_t i = i0; i < i1; ++i) {
+      first[i - i0] = mine.size();
+      const std::size_t s0 = springs.size();
       for (int w = 0; w < 6; ++w)
         if (wall_contact(i, w, f, t, s)) {
-          for (int b = 0; b < 3; ++b) {
-            Fi[b] += f[b];
-            Ti[b] += t[b];
-          }
-          mine.push_back(s);
+          mine.push_back({-w - 1, f, t});
+          springs.push_back(s);
         }
-      // Pairs (i, j), j > i, in the reference's cell order; i stores their springs.
+      int nb[27];
+      const int nn = neighbour_cells(cl, x_[i], nb);
       for (int k = 0; k < nn; ++k)
         for (int q = cl.start[nb[k]]; q < cl.start[nb[k] + 1]; ++q) {
           const std::size_t j = std::size_t(cl.items[q]);
           if (j <= i || !pair_contact(i, j, f, t, s)) continue;
-          for (int b = 0; b < 3; ++b) {
-            Fi[b] -= f[b];
-            Ti[b] += t[b];
-          }
-          mine.push_back(s);
+          mine.push_back({int(j), f, t});
+          springs.push_back(s);
         }
-      std::sort(mine.begin() + std::ptrdiff_t(first), mine.end(),
-                [](const Spring& a, const Spring& b) { return a.key < b.key; });
+      std::sort(springs.begin() + std::ptrdiff_t(s0), springs.end(),
+                [](const Spring& x, const Spring& y) { return x.key < y.key; });
+    }
+    first[i1 - i0] = mine.size();
+    for (std::size_t i = i0; i < i1; ++i) {  // mine is complete: pointers stay valid
+      own_begin[i] = mine.data() + first[i - i0];
+      own_count[i] = first[i - i0 + 1] - first[i - i0];
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      // Transpose: the pairs (p, i), p < i, per i in increasing p (a stable counting sort of
+      // the owners' records, which come in increasing p).
+      std::fill(in_start.begin(), in_start.end(), 0);
+      for (const auto& r : recs)
+        for (const Rec& c : r)
+          if (c.j >= 0) ++in_start[std::size_t(c.j) + 1];
+      for (std::size_t i = 0; i < N; ++i) in_start[i + 1] += in_start[i];
+      incoming.resize(in_start[N]);
+      std::vector<std::size_t> fill(in_start.begin(), in_start.end() - 1);
+      for (const auto& r : recs)
+        for (const Rec& c : r)
+          if (c.j >= 0) incoming[fill[std::size_t(c.j)]++] = &c;
+    }
+    // Phase 2: each particle sums its terms in the reference's order: gravity, the pairs (p, i)
+    // in increasing p (+f), its walls (+f) and its pairs (i, j) (-f), torques alike.
+    for (std::size_t i = i0; i < i1; ++i) {
+      V3 Fi = g, Ti{};
+      for (std::size_t k = in_start[i]; k < in_start[i + 1]; ++k)
+        for (int a = 0; a < 3; ++a) {
+          Fi[a] += incoming[k]->f[a];
+          Ti[a] += incoming[k]->t[a];
+        }
+      for (std::size_t k = 0; k < own_count[i]; ++k) {
+        const Rec& c = own_begin[i][k];
+        for (int a = 0; a < 3; ++a) {
+          if (c.j < 0) Fi[a] += c.f[a];
+          else Fi[a] -= c.f[a];
+          Ti[a] += c.t[a];
+        }
+      }
       F[i] = Fi;
       T[i] = Ti;
     }
   }
-  // Threads hold contiguous, increasing blocks of i, and keys increase with i: concatenating in
-  // thread order gives the springs sorted by key.
+  // Blocks are contiguous and increasing in i, and keys increase with i: concatenating the
+  // threads' springs in thread order gives them sorted by key.
   std::size_t total = 0;
-  for (const auto& p : part) total += p.size();
+  for (const auto& q : part) total += q.size();
   next.clear();
   next.reserve(total);
-  for (const auto& p : part) next.insert(next.end(), p.begin(), p.end());
+  for (const auto& q : part) next.insert(next.end(), q.begin(), q.end());
 }
 
 // The backend-dispatching settle() of programs linked with the kernels (it overrides the weak

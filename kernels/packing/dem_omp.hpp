@@ -4,17 +4,20 @@
 // (reference/packing/dem_formulas.hpp, through DemSystem::wall_contact / pair_contact); only the
 // loops change.
 //
-// Method: a per-particle gather over the reference's cell list. Particle i (threads take
-// contiguous blocks of i, static schedule) sums its own force and torque, so no two threads write
-// the same particle. Every pair is evaluated from both of its sides, each time through
-// pair_contact(min, max) with the same inputs, so both sides see the bitwise same force; only the
-// lower index stores the new tangential spring (key min (N + 6) + max), so each spring is written
-// once and the old springs are only read. The terms of particle i are added in the reference's
-// order (gravity; the pairs (p, i), p < i, in increasing p; i's walls; the pairs (i, j), j > i,
-// in the reference's cell order), so the forces, the springs and hence the whole trajectory are
-// bitwise equal to the reference at any thread count (tested in
-// verification/equivalence/dem_equivalence_test.cpp). The price is that every contact is
-// evaluated twice (docs/performance.md).
+// Method: one parallel region per step, threads over contiguous blocks of particles i.
+//  1. Each contact is computed once, by its owner (the lower index i; walls by their sphere), in
+//     the reference's order (walls, then the pairs j > i in increasing cell index), through the
+//     reference's wall_contact / pair_contact; the owner stores the force record and the new
+//     tangential spring, so each spring is written once and the old springs are only read.
+//  2. A serial counting sort (O(contacts)) lists, per particle i, the pairs (p, i) with p < i in
+//     increasing p.
+//  3. Each particle gathers its own force and torque (no two threads write the same particle, no
+//     atomics), adding the terms in the reference's order: gravity; the pairs (p, i) in increasing
+//     p; its walls; its pairs (i, j) in the reference's cell order.
+// Same arithmetic, same summation order: the forces, the springs and hence the whole trajectory
+// are bitwise equal to the reference at any thread count (tested in
+// verification/equivalence/dem_equivalence_test.cpp). The cell list build and the integration
+// stay serial (the reference's).
 #include "reference/packing/dem.hpp"
 
 namespace granrad::dem {

@@ -1,6 +1,7 @@
 #include "reference/cli/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -370,6 +371,18 @@ int stats(const StatsOptions& o, std::ostream& out) {
     summary("local_porosity", lp);
     summary("cell_volume_m3", cv);
     summary("faces", fs);
+    {  // local porosity of the particles in the region, 20 bins on [0, 1] ("lo-hi": count)
+      std::vector<std::size_t> hist(20, 0);
+      for (std::size_t p = 0; p < n; ++p)
+        if (sel[p]) ++hist[std::min<std::size_t>(19, std::size_t(std::clamp(cells.local_porosity[p], 0.0, 1.0) * 20))];
+      j.begin_object("local_porosity_histogram");
+      for (std::size_t b = 0; b < hist.size(); ++b) {
+        char key[32];
+        std::snprintf(key, sizeof key, "%.2f-%.2f", double(b) / 20, double(b + 1) / 20);
+        j.value(key, hist[b]);
+      }
+      j.end_object();
+    }
     j.value("hidden", cells.n_hidden);
     j.value("cell_volume_sum_error", cells.volume_error);
     j.value("seconds_power_cells", t_cells);

@@ -399,6 +399,7 @@ TEST_CASE("granrad stats: a simple cubic lattice end to end; bad input writes no
   CHECK(json_number(js, "mean", "local_porosity") == Approx(1 - pi / 6).epsilon(1e-12));
   CHECK(json_number(js, "porosity_region") == Approx(1 - pi / 6).epsilon(1e-12));
   CHECK(json_number(js, "mean", "faces") == Approx((8 * 3 + 12 * 4 + 6 * 5 + 1 * 6) / 27.0).epsilon(1e-15));
+  CHECK(json_number(js, "0.45-0.50", "local_porosity_histogram") == 27);  // 1 - pi/6 = 0.476
   const std::string pp = read_file(d / "pp.csv");
   // Both outputs into one directory that does not exist yet (one staging directory for both).
   const auto two = run_granrad({"stats", (d / "sc.csv").string(), "--box", box, "--gap", "1e-6", "--out", (d / "new" / "s.json").string(),

@@ -68,6 +68,7 @@ ContactConductionOmp::ContactConductionOmp(ContactList contacts) : ContactConduc
   }
   H_.assign(chunk_start_[chunks], 0.0);
   other_.assign(chunk_start_[chunks], 0);
+  slot_contact_.assign(chunk_start_[chunks], -1);
   for (std::size_t ch = 0; ch < chunks; ++ch) {
     const std::size_t L = (chunk_start_[ch + 1] - chunk_start_[ch]) / lanes;
     for (int l = 0; l < lanes; ++l) {
@@ -79,12 +80,23 @@ ContactConductionOmp::ContactConductionOmp(ContactList contacts) : ContactConduc
         const std::size_t slot = chunk_start_[ch] + e * lanes + std::size_t(l);
         if (r != no_row && e < len(r)) {
           H_[slot] = c.H[csr_contact[start[r] + e]];
+          slot_contact_[slot] = std::int64_t(csr_contact[start[r] + e]);
           other_[slot] = csr_other[start[r] + e];
         } else {
           other_[slot] = self;  // H stays 0
         }
       }
     }
+  }
+}
+
+void ContactConductionOmp::update_conductances(const std::vector<double>& H) {
+  ContactConduction::update_conductances(H);  // validates and keeps the list's copy
+  const std::int64_t n = std::int64_t(H_.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < n; ++s) {
+    const std::int64_t c = slot_contact_[std::size_t(s)];
+    if (c >= 0) H_[std::size_t(s)] = contacts_.H[std::size_t(c)];
   }
 }
 

@@ -54,6 +54,9 @@ class ContactConductionOmp final : public ContactConduction {
   explicit ContactConductionOmp(ContactList contacts);
 
   void heat_rates(const double* T_p, const double* T_wall, double* Q, double* Q_wall = nullptr) const override;
+  // New values into the slots of the existing layout (no re-build): the time loop changes H
+  // every step (k(T)) but the network only when particles re-enter.
+  void update_conductances(const std::vector<double>& H) override;
 
   // Layout statistics (benchmark, docs): padded slots / (2 x contacts) >= 1.
   double padding_ratio() const;
@@ -65,6 +68,7 @@ class ContactConductionOmp final : public ContactConduction {
   std::size_t particle_chunks_ = 0;          // chunks [0, particle_chunks_) hold particle rows
   std::vector<double> H_;                    // per slot: the contact's conductance [W/K] (0: pad)
   std::vector<std::int32_t> other_;          // per slot: particle >= 0, or ContactList::wall_ref(w)
+  std::vector<std::int64_t> slot_contact_;   // per slot: its contact index, or -1 for a pad
 };
 
 }  // namespace granrad

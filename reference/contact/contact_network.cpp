@@ -82,6 +82,13 @@ void set_conductances(ContactList& contacts, const double* k_particle, const dou
 
 ContactConduction::ContactConduction(ContactList contacts) : contacts_(std::move(contacts)) { contacts_.validate(); }
 
+void ContactConduction::update_conductances(const std::vector<double>& H) {
+  if (H.size() != contacts_.size()) throw std::invalid_argument("update_conductances: one conductance per contact expected");
+  for (double h : H)
+    if (!(h >= 0.0) || !std::isfinite(h)) throw std::invalid_argument("update_conductances: conductances must be finite and >= 0");
+  contacts_.H = H;
+}
+
 void ContactConduction::heat_rates(const double* T_p, const double* T_wall, double* Q, double* Q_wall) const {
   const ContactList& c = contacts_;
   for (std::size_t p = 0; p < c.n_particles; ++p) Q[p] = 0.0;

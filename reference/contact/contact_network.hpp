@@ -91,6 +91,11 @@ class ContactConduction {
   // Q[j] (or to Q_wall), starting from 0.
   virtual void heat_rates(const double* T_p, const double* T_wall, double* Q, double* Q_wall = nullptr) const;
 
+  // Replace the conductances H [W/K] (contacts().size() values, in list order), e.g. after k(T)
+  // changed: the network stays, so a kernel keeps its layout and only refreshes the values.
+  // Throws std::invalid_argument on a wrong count or a negative / non-finite value.
+  virtual void update_conductances(const std::vector<double>& H);
+
  protected:
   ContactList contacts_;
 };

@@ -100,6 +100,8 @@ void ContactCoupling::rebuild(const std::vector<ParticleSet>& sets) {
       list_.a[c] *= std::cbrt(e_pack / e_real);
     }
   }
+  // One conduction object per network (a kernel builds its layout once); update() refreshes H.
+  kernel_ = make_contact_conduction(scene_.backend, list_);
   T_wall_.assign(list_.n_walls, 0.0);
   k_wall_.assign(list_.n_walls, 0.0);
   Q_wall_.assign(list_.n_walls, 0.0);
@@ -145,8 +147,8 @@ void ContactCoupling::update(const std::vector<ParticleSet>& sets) {
   }
   set_conductances(list_, k_.data(), k_wall_.data(), model);
   // The hot batch through the scene's backend (reference scatter or the OpenMP gather).
-  const auto kernel = make_contact_conduction(scene_.backend, list_);
-  kernel->heat_rates(T_.data(), T_wall_.data(), Q_.data(), Q_wall_.data());
+  kernel_->update_conductances(list_.H);
+  kernel_->heat_rates(T_.data(), T_wall_.data(), Q_.data(), Q_wall_.data());
   for (std::size_t f = 0; f < n; ++f) H_[f] = 0.0;
   for (std::size_t c = 0; c < list_.size(); ++c) {
     H_[list_.i[c]] += list_.H[c];

@@ -66,6 +66,7 @@ class ContactCoupling {
   std::vector<std::size_t> offset_;   // flat index of the first particle of each set
   std::vector<int> flat_set_, flat_i_;  // flat index -> (set, index in set)
   ContactList list_;                  // over the flat index space
+  std::unique_ptr<ContactConduction> kernel_;  // the hot batch on the scene's backend (per network)
   std::vector<int> wall_side_;        // per wall entry: the side (0..5)
   std::vector<std::array<double, 3>> wall_point_;  // per wall entry: the contact point [m]
   std::size_t n_pairs_ = 0, searches_ = 0;

@@ -220,3 +220,44 @@ TEST_CASE("openmp contact kernel: a contactless particle gets exactly 0 whatever
     CHECK(Qwk == Qwr);
   }
 }
+
+TEST_CASE("openmp contact kernel: new conductances in the existing layout", "[equivalence][contact]") {
+  // The time loop builds a kernel once per network and refreshes H every step (k(T) changes):
+  // after update_conductances the kernel must equal a reference built from scratch with the new
+  // values (bitwise, as above), on both the reference and the kernel path.
+  const int threads = GENERATE(1, 2);
+  INFO(threads << " thread(s)");
+  Network net = per_contact_walls(random_network(5000, 15000, 3, 77u), 78u);
+  omp_set_num_threads(threads);
+  ContactConductionOmp omp(net.list);
+  ContactConduction ref_updated(net.list);
+  std::mt19937 gen(79u);
+  std::uniform_real_distribution<double> f(0.2, 5.0);
+  std::vector<double> H = net.list.H;
+  for (double& h : H) h *= f(gen);
+  omp.update_conductances(H);
+  ref_updated.update_conductances(H);
+  net.list.H = H;
+  ContactConduction fresh(net.list);
+  const std::size_t nw = net.list.n_walls;
+  std::vector<double> Qf(5000), Qwf(nw), Qk(5000), Qwk(nw), Qu(5000), Qwu(nw);
+  fresh.heat_rates(net.T.data(), net.Tw.data(), Qf.data(), Qwf.data());
+  omp.heat_rates(net.T.data(), net.Tw.data(), Qk.data(), Qwk.data());
+  ref_updated.heat_rates(net.T.data(), net.Tw.data(), Qu.data(), Qwu.data());
+  CHECK(Qu == Qf);
+  CHECK(Qwu == Qwf);
+  CHECK(max_rel_diff(Qk, Qf) <= 1e-12);
+  CHECK(max_rel_diff(Qwk, Qwf) <= 1e-12);
+  if (expect_bitwise) {
+    CHECK(Qk == Qf);
+    CHECK(Qwk == Qwf);
+  }
+  // Bad values are refused, and leave the kernel as it was.
+  std::vector<double> bad = H;
+  bad[5] = -1.0;
+  CHECK_THROWS_AS(omp.update_conductances(bad), std::invalid_argument);
+  CHECK_THROWS_AS(omp.update_conductances(std::vector<double>(3, 1.0)), std::invalid_argument);
+  std::vector<double> Qa(5000);
+  omp.heat_rates(net.T.data(), net.Tw.data(), Qa.data());
+  CHECK(Qa == Qk);
+}

@@ -7,10 +7,12 @@
 // a future kernel that reorders the sums:
 //  - short time: a few hundred steps of a small bed in full collision, positions to 1e-12 R.
 //    Why 1e-12: the test also measures how fast a round-off-sized difference grows in this bed
-//    (one coordinate moved by 1e-15 R, about 5 ulp of the position): chaos amplifies it by about
-//    10^1.5 over the 400 steps (the measured growth is printed), so a reordered-sum kernel,
-//    whose per-step differences are ~1e-16 relative, stays below 1e-12 R there, while any
-//    formula or indexing error shows up at >= 1e-9 R at once.
+//    (one coordinate moved by 1e-15 R, about 5 ulp of the position). Measured in this bed (same
+//    start, one 1e-15 R move): x2.8 after 400 steps, x56 after 1000, x370 after 2000, x3.2e3
+//    after 4000 (1e-12 R is crossed near 3000 steps), at most x1.4e5 (12000 steps) after which
+//    the bed comes to rest and the difference stops growing. So over 400 steps a kernel that only
+//    reorders sums (~1e-16 R per step) stays below ~1e-14 R, while a formula or indexing error
+//    shows at >= 1e-9 R at once: 1e-12 R separates the two with two decades to spare.
 //  - packing statistics: porosity, height, mean coordination and mean overlap of settled beds
 //    (independent seeds) lie within the reference's seed-to-seed scatter (mean +- 3 standard
 //    deviations of 6 reference seeds; the scatter is measured here and printed).
@@ -106,7 +108,7 @@ TEST_CASE("DEM kernel: a few hundred steps of a colliding bed equal the referenc
   CHECK(same_state(k2, ref));
   // The justification of 1e-12 R: round-off (~1e-16 R per step) amplified by the measured growth
   // stays far below it over this window.
-  CHECK(growth < 1e3);
+  CHECK(growth < 1e2);  // measured 2.8
 }
 
 TEST_CASE("DEM kernel: settled beds equal the reference and are deterministic at 2 threads", "[dem][equivalence]") {
@@ -164,7 +166,7 @@ TEST_CASE("DEM kernel: packing statistics of other seeds lie within the referenc
     }
     const double sd = std::sqrt(var);
     for (const auto& k : ker) {
-      WARN(names[q] << ": kernel " << k[q] << "; reference (" << n_ref << " seeds) mean " << mean << ", sd " << sd
+      INFO(names[q] << ": kernel " << k[q] << "; reference (" << n_ref << " seeds) mean " << mean << ", sd " << sd
                     << ", range [" << lo << ", " << hi << "]");
       CHECK(sd > 0);
       CHECK(std::abs(k[q] - mean) <= 3 * sd);

@@ -447,3 +447,59 @@ TEST_CASE("The De Beer packing spec is valid and its generated bed is a packing 
     CHECK(p.x + p.r <= 0.42 + 1e-4);
   }
 }
+
+namespace {
+// A bed read back from a packing CSV and its contacts CSV (write_packing_csv / write_contacts_csv).
+Bed read_bed(const std::string& packing, const std::string& contacts) {
+  Bed bed;
+  for (const auto& p : granrad::read_packing_csv(packing)) {
+    bed.x.push_back(p.x);
+    bed.y.push_back(p.y);
+    bed.z.push_back(p.z);
+    bed.r.push_back(p.r);
+  }
+  std::istringstream in(read(contacts));
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line[0] == 'i') continue;
+    Contact c;
+    if (std::sscanf(line.c_str(), "%d,%d,%lf,%lf", &c.i, &c.j, &c.overlap, &c.normal_force) == 4) bed.contacts.push_back(c);
+  }
+  return bed;
+}
+}  // namespace
+
+TEST_CASE("The moving-bed packings (dense, moderate, dilute) lie in the bed region with their documented statistics",
+          "[dem]") {
+  // docs/packing.md, "Moving-bed packings": the numbers below are the documented ones (rounded
+  // there to the digits given here; the check allows one unit of the last digit).
+  struct Expected {
+    const char* name;
+    std::size_t count;
+    double bulk_porosity, height, coordination;
+  };
+  const Expected beds[3] = {{"dense_5000", 5000, 0.4090, 0.12205, 5.260},
+                            {"moderate_2560", 2560, 0.6951, 0.11902, 2.697},
+                            {"dilute_540", 540, 0.9353, 0.11731, 0.615}};
+  const std::string dir = std::string(GRANRAD_SOURCE_DIR) + "/data/packings/";
+  for (const auto& e : beds) {
+    INFO(e.name);
+    const PackSpec s = load_pack_file(dir + e.name + ".toml");
+    CHECK(s.up == 1);
+    CHECK(s.periodic[0]);
+    const Bed bed = read_bed(dir + e.name + ".csv", dir + e.name + "_contacts.csv");
+    REQUIRE(bed.size() == e.count);
+    for (std::size_t p = 0; p < bed.size(); ++p) {
+      CHECK(bed.r[p] == 0.005);
+      CHECK(bed.x[p] >= 0.0);
+      CHECK(bed.x[p] < 0.4);
+      CHECK(bed.y[p] - bed.r[p] >= 0.1 - 1e-4);  // wall overlaps are ~1e-5 m
+      CHECK(bed.y[p] + bed.r[p] <= 0.3);
+      CHECK(bed.z[p] - bed.r[p] >= -1e-4);
+      CHECK(bed.z[p] + bed.r[p] <= 0.1 + 1e-4);
+    }
+    const BedStats st = bed_stats(s, bed);
+    CHECK(slab_porosity(s, bed, 0.1, 0.2) == Approx(e.bulk_porosity).margin(1e-4));
+    CHECK(st.height == Approx(e.height).margin(1e-4));
+    CHECK(st.mean_coordination == Approx(e.coordination).margin(1e-3));
+  }
+}

@@ -18,31 +18,40 @@ void DemSystemOmp::compute_forces(std::vector<V3>& F, std::vector<V3>& T, std::v
   const Cells cl = build_cells();
   const V3 g = gravity_force();
   const int nt = threads_;
-  // One contact as computed by its owner (the lower index i): partner j (>= 0 a sphere j > i,
-  // < 0 a wall), the force f on the partner side (pair) or on i (wall), and the torque t.
-  struct Rec {
-    int j;
-    V3 f, t;
-  };
-  std::vector<std::vector<Rec>> recs(static_cast<std::size_t>(nt));
-  std::vector<std::vector<Spring>> part(static_cast<std::size_t>(nt));
-  std::vector<const Rec*> own_begin(N + 1), incoming;
-  std::vector<std::size_t> own_count(N), in_start(N + 1);
+  recs_.resize(static_cast<std::size_t>(nt));
+  part_.resize(static_cast<std::size_t>(nt));
+  first_.resize(static_cast<std::size_t>(nt));
+  own_begin_.resize(N + 1);
+  own_count_.resize(N);
+  in_start_.resize(N + 1);
+  fill_.resize(N);
   std::vector<int> block_first(static_cast<std::size_t>(nt) + 1);
   for (int b = 0; b <= nt; ++b) block_first[std::size_t(b)] = int(N * std::size_t(b) / std::size_t(nt));
+  auto& recs = recs_;
+  auto& part = part_;
+  auto& own_begin = own_begin_;
+  auto& own_count = own_count_;
+  auto& in_start = in_start_;
+  auto& incoming = incoming_;
 #pragma omp parallel num_threads(nt)
   {
     const int b = omp_get_thread_num();
     const std::size_t i0 = std::size_t(block_first[std::size_t(b)]), i1 = std::size_t(block_first[std::size_t(b) + 1]);
-    std::vector<Rec>& mine = recs[std::size_t(b)];
-    std::vector<Spring>& springs = part[std::size_t(b)];
-    mine.reserve(4 * (i1 - i0) + 16);
-    springs.reserve(4 * (i1 - i0) + 16);
+    // Work on thread-local vectors (their buffers taken from the shared slots and given back
+    // below): push_back on the shared slots would write vector headers that share a cache line
+    // between threads (false sharing: measured, it cost all of the 2-thread speedup).
+    std::vector<Rec> mine;
+    std::vector<Spring> springs;
+    mine.swap(recs[std::size_t(b)]);
+    springs.swap(part[std::size_t(b)]);
+    mine.clear();
+    springs.clear();
     V3 f, t;
     Spring s;
     // Phase 1: each contact once, by its owner, in the reference's order (walls, then the pairs
     // j > i in increasing cell index); springs stored by the owner.
-    std::vector<std::size_t> first(i1 - i0 + 1);
+    std::vector<std::size_t>& first = first_[std::size_t(b)];
+    first.resize(i1 - i0 + 1);
     for (std::size_t i = i0; i < i1; ++i) {
       first[i - i0] = mine.size();
       const std::size_t s0 = springs.size();
@@ -64,10 +73,12 @@ void DemSystemOmp::compute_forces(std::vector<V3>& F, std::vector<V3>& T, std::v
                 [](const Spring& x, const Spring& y) { return x.key < y.key; });
     }
     first[i1 - i0] = mine.size();
-    for (std::size_t i = i0; i < i1; ++i) {  // mine is complete: pointers stay valid
+    for (std::size_t i = i0; i < i1; ++i) {  // mine is complete: pointers stay valid (swap keeps the buffer)
       own_begin[i] = mine.data() + first[i - i0];
       own_count[i] = first[i - i0 + 1] - first[i - i0];
     }
+    recs[std::size_t(b)].swap(mine);
+    part[std::size_t(b)].swap(springs);
 #pragma omp barrier
 #pragma omp single
     {
@@ -79,10 +90,10 @@ void DemSystemOmp::compute_forces(std::vector<V3>& F, std::vector<V3>& T, std::v
           if (c.j >= 0) ++in_start[std::size_t(c.j) + 1];
       for (std::size_t i = 0; i < N; ++i) in_start[i + 1] += in_start[i];
       incoming.resize(in_start[N]);
-      std::vector<std::size_t> fill(in_start.begin(), in_start.end() - 1);
+      std::copy(in_start.begin(), in_start.end() - 1, fill_.begin());
       for (const auto& r : recs)
         for (const Rec& c : r)
-          if (c.j >= 0) incoming[fill[std::size_t(c.j)]++] = &c;
+          if (c.j >= 0) incoming[fill_[std::size_t(c.j)]++] = &c;
     }
     // Phase 2: each particle sums its terms in the reference's order: gravity, the pairs (p, i)
     // in increasing p (+f), its walls (+f) and its pairs (i, j) (-f), torques alike.

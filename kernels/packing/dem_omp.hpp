@@ -34,7 +34,19 @@ class DemSystemOmp : public DemSystem {
   void compute_forces(std::vector<V3>& F, std::vector<V3>& T, std::vector<Spring>& next) override;
 
  private:
+  // One contact as computed by its owner (the lower index i): partner j (>= 0 a sphere j > i,
+  // < 0 a wall), the force f on the partner side (pair) or on i (wall), and the torque t.
+  struct Rec {
+    int j;
+    V3 f, t;
+  };
   int threads_;
+  // Scratch kept between steps (no allocation in the steady state).
+  std::vector<std::vector<Rec>> recs_;
+  std::vector<std::vector<Spring>> part_;
+  std::vector<std::vector<std::size_t>> first_;
+  std::vector<const Rec*> own_begin_, incoming_;
+  std::vector<std::size_t> own_count_, in_start_, fill_;
 };
 
 }  // namespace granrad::dem

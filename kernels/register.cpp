@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include "kernels/contact/contact_conduction_omp.hpp"
+#include "kernels/packing/dem_omp.hpp"
 #include "kernels/particles/shell_conduction_omp.hpp"
 #include "kernels/radiation/dom_sweep_omp.hpp"
 #include "reference/contact/contact_registry.hpp"
@@ -17,6 +18,7 @@ void register_kernels() {
   register_shell_backend("openmp", [](const Material& m, int n, TimeScheme s) {
     return std::make_unique<ShellConductionOmp>(m, n, s);
   });
+  dem::register_dem_backend("openmp", [](const dem::PackSpec& s) { return std::make_unique<dem::DemSystemOmp>(s, s.threads); });
   register_contact_backend("openmp", [](ContactList c) { return std::make_unique<ContactConductionOmp>(std::move(c)); });
 }
 

@@ -125,17 +125,4 @@ void DemSystemOmp::compute_forces(std::vector<V3>& F, std::vector<V3>& T, std::v
   for (const auto& q : part) next.insert(next.end(), q.begin(), q.end());
 }
 
-// The backend-dispatching settle() of programs linked with the kernels (it overrides the weak
-// reference-only one in reference/packing/dem.cpp; see dem.hpp).
-Bed settle(const PackSpec& spec) {
-  if (spec.backend == "openmp") {
-    DemSystemOmp sys(spec, spec.threads);
-    return settle(spec, sys);
-  }
-  if (spec.backend != "reference")
-    throw InputError(spec.source, "settle.backend", "unknown backend \"" + spec.backend + "\"");
-  DemSystem sys(spec);
-  return settle(spec, sys);
-}
-
 }  // namespace granrad::dem

@@ -127,6 +127,7 @@ int run(const std::string& scene_file, const std::string& out_dir, const std::st
 // packing and, beside it, <stem>_contacts.csv, both moved into place only when complete.
 int pack(const std::string& pack_file, const std::string& out_file, bool quiet, std::ostream& out) {
   const dem::PackSpec spec = dem::load_pack_file(pack_file);
+  register_kernels();  // [settle] backend = "openmp" comes from the kernels
   const std::filesystem::path target = std::filesystem::absolute(out_file);
   if (target.filename().empty()) throw InputError(out_file, "--out", "must name a file (packing.csv)");
   const std::string name = target.filename().string();

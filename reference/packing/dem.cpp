@@ -1,6 +1,7 @@
 #include "reference/packing/dem.hpp"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -460,12 +461,31 @@ double DemSystem::potential_energy() const {
   return e;
 }
 
-[[gnu::weak]] Bed settle(const PackSpec& spec) {
-  if (spec.backend != "reference")
+namespace {
+std::map<std::string, DemFactory>& dem_backends() {
+  static std::map<std::string, DemFactory> t = {
+      {"reference", [](const PackSpec& s) { return std::make_unique<DemSystem>(s); }}};
+  return t;
+}
+}  // namespace
+
+void register_dem_backend(const std::string& backend, DemFactory f) { dem_backends()[backend] = std::move(f); }
+
+std::unique_ptr<DemSystem> make_dem_system(const PackSpec& spec) {
+  const auto& t = dem_backends();
+  const auto it = t.find(spec.backend);
+  if (it == t.end()) {
+    std::string names;
+    for (const auto& [k, v] : t) names += (names.empty() ? "" : ", ") + k;
     throw InputError(spec.source, "settle.backend",
-                     "backend \"" + spec.backend + "\" is not linked into this program (it needs granrad::kernels)");
-  DemSystem sys(spec);
-  return settle(spec, sys);
+                     "backend \"" + spec.backend + "\" is not registered in this program (registered: " + names + ")");
+  }
+  return it->second(spec);
+}
+
+Bed settle(const PackSpec& spec) {
+  const auto sys = make_dem_system(spec);
+  return settle(spec, *sys);
 }
 
 Bed settle(const PackSpec& spec, DemSystem& sys, const std::function<void(const DemSystem&, double)>& progress,

@@ -21,6 +21,8 @@
 // The contact force formulas live in dem_formulas.hpp, shared with the OpenMP kernel
 // (kernels/packing/dem_omp.hpp), which overrides only DemSystem::compute_forces().
 #include <array>
+#include <functional>
+#include <memory>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -172,11 +174,15 @@ class DemSystem {
   std::vector<Spring> springs_;  // tangential springs of the last step, sorted by key
 };
 
+// Backends of the DEM force loop, keyed by [settle] backend: "reference" (DemSystem) is
+// registered here, "openmp" (DemSystemOmp) by granrad::register_kernels().
+using DemFactory = std::function<std::unique_ptr<DemSystem>(const PackSpec&)>;
+void register_dem_backend(const std::string& backend, DemFactory f);
+// The system of spec.backend; an InputError on settle.backend naming the registered ones.
+std::unique_ptr<DemSystem> make_dem_system(const PackSpec& spec);
+
 // Run the spec to rest (SolverError if max_time passes first), thin if asked, with the force
-// loop of spec.backend. This library's settle() knows "reference" only (an InputError on
-// settle.backend otherwise); a program linked with granrad::kernels gets the definition in
-// kernels/packing/dem_omp.cpp, which also knows "openmp" (the one here is a weak symbol, since
-// `granrad pack` selects the backend from the PACK.toml alone, without a registration call).
+// loop of spec.backend (make_dem_system).
 Bed settle(const PackSpec& spec);
 // The same on a given system (built from spec, not yet stepped); `progress`, if set, is called
 // every `every` steps with the system and the current mean translational kinetic energy per

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "kernels/packing/dem_omp.hpp"
+#include "kernels/register.hpp"
 
 using namespace granrad::dem;
 
@@ -127,6 +128,7 @@ TEST_CASE("DEM kernel: settled beds equal the reference and are deterministic at
   PackSpec t = s;
   t.backend = "openmp";
   t.threads = 2;
+  granrad::register_kernels();  // the "openmp" DEM backend is registered with the kernels
   CHECK(same_bed(settle(t), ref));
 }
 

@@ -300,3 +300,33 @@ TEST_CASE("De Beer with contacts: reference and OpenMP backends agree", "[debeer
     }
   }
 }
+
+TEST_CASE("contact loop: a conductivity that is not positive stops the run", "[contact][loop][errors]") {
+  // The cubic graphite fit of cases.md goes negative at 1184 K; here k_w(T) = 10 - 0.1 T is
+  // negative at the hot wall's 600 K: the first step must stop with a message naming the wall.
+  std::string text = chain_scene(2);
+  text = std::regex_replace(text, std::regex("contact_conductivity = 5\n\\[boundaries.xmax"),
+                            "contact_conductivity = [10, -0.1]\n[boundaries.xmax");
+  try {
+    run_text(text);
+    FAIL("expected a SolverError");
+  } catch (const SolverError& e) {
+    const std::string m = e.what();
+    INFO(m);
+    CHECK(m.find("wall xmin") != std::string::npos);
+    CHECK(m.find("600 K") != std::string::npos);
+    CHECK(m.find("must be positive") != std::string::npos);
+  }
+  // And a particle material whose k(T) = 20 - 0.0395 T is positive at the start (500 K: the
+  // scene check passes) but not once the sphere next to the hot wall warms above 506 K.
+  text = std::regex_replace(chain_scene(2), std::regex("conductivity = 20\n"), "conductivity = [20, -0.0395]\n");
+  try {
+    run_text(text);
+    FAIL("expected a SolverError");
+  } catch (const SolverError& e) {
+    const std::string m = e.what();
+    INFO(m);
+    CHECK(m.find("of set 'chain'") != std::string::npos);
+    CHECK(m.find("positive conductivity") != std::string::npos);
+  }
+}

@@ -104,7 +104,6 @@ void ContactCoupling::rebuild(const std::vector<ParticleSet>& sets) {
   kernel_ = make_contact_conduction(scene_.backend, list_);
   T_wall_.assign(list_.n_walls, 0.0);
   k_wall_.assign(list_.n_walls, 0.0);
-  Q_wall_.assign(list_.n_walls, 0.0);
 }
 
 void ContactCoupling::update(const std::vector<ParticleSet>& sets) {
@@ -148,14 +147,13 @@ void ContactCoupling::update(const std::vector<ParticleSet>& sets) {
   set_conductances(list_, k_.data(), k_wall_.data(), model);
   // The hot batch through the scene's backend (reference scatter or the OpenMP gather).
   kernel_->update_conductances(list_.H);
-  kernel_->heat_rates(T_.data(), T_wall_.data(), Q_.data(), Q_wall_.data());
+  // The walls' side is evaluated after the step (wall_heat_at), at the particles' new temperatures.
+  kernel_->heat_rates(T_.data(), T_wall_.data(), Q_.data());
   for (std::size_t f = 0; f < n; ++f) H_[f] = 0.0;
   for (std::size_t c = 0; c < list_.size(); ++c) {
     H_[list_.i[c]] += list_.H[c];
     if (list_.j[c] >= 0) H_[list_.j[c]] += list_.H[c];
   }
-  wall_Q_.fill(0.0);
-  for (std::size_t w = 0; w < list_.n_walls; ++w) wall_Q_[wall_side_[w]] += Q_wall_[w];
 }
 
 std::array<double, 6> ContactCoupling::wall_heat_at(const std::vector<double>& T_flat) const {

@@ -39,7 +39,7 @@ class ContactCoupling {
   // Search the network for the current positions (and active flags).
   void rebuild(const std::vector<ParticleSet>& sets);
   // Conductances at the current surface temperatures (and the wall temperatures at the contact
-  // points), then the per-particle Q_contact(T^n), H_i and the wall heat rates. Throws
+  // points), then the per-particle Q_contact(T^n) and H_i. Throws
   // SolverError if a conductivity k(T) is not positive.
   void update(const std::vector<ParticleSet>& sets);
 
@@ -47,8 +47,6 @@ class ContactCoupling {
   // the sum of its conductances [W/K].
   double heat(std::size_t s, std::size_t i) const { return Q_[offset_[s] + i]; }
   double conductance(std::size_t s, std::size_t i) const { return H_[offset_[s] + i]; }
-  // Heat rate into each side's wall through the particle-wall contacts [W] (at T^n).
-  const std::array<double, 6>& wall_heat() const { return wall_Q_; }
   // Heat rate into each side's wall [W] with the particles at the surface temperatures T_flat
   // (flat index; the walls at their contact-point temperatures of the last update()): what the
   // walls receive when the particle side is treated implicitly.
@@ -70,8 +68,7 @@ class ContactCoupling {
   std::vector<int> wall_side_;        // per wall entry: the side (0..5)
   std::vector<std::array<double, 3>> wall_point_;  // per wall entry: the contact point [m]
   std::size_t n_pairs_ = 0, searches_ = 0;
-  std::vector<double> T_, k_, T_wall_, k_wall_, Q_, H_, Q_wall_;  // work arrays
-  std::array<double, 6> wall_Q_{};
+  std::vector<double> T_, k_, T_wall_, k_wall_, Q_, H_;  // work arrays
 };
 
 }  // namespace granrad

@@ -27,24 +27,16 @@
 
 #include "kernels/packing/dem_omp.hpp"
 #include "kernels/register.hpp"
+#include "verification/support/dem_specs.hpp"
 
 using namespace granrad::dem;
 
 namespace {
 
-// The soft test material of verification/packing/dem_test.cpp (seconds, not minutes).
+// The soft test material (verification/support/dem_specs.hpp), periodic along x.
 PackSpec soft_spec(int count, double width, std::uint64_t seed) {
-  PackSpec s;
-  s.lo = {0, 0, 0};
-  s.hi = {width, width, 0.2};
+  PackSpec s = granrad::testing::soft_spec(count, width, seed);
   s.periodic = {true, false, false};
-  s.count = count;
-  s.radius = 0.005;
-  s.material = {2500, 5e6, 0.3, 0.5, 0.5};
-  s.seed = seed;
-  s.ke_threshold = 1e-6;
-  s.settle_steps = 500;
-  s.max_time = 5;
   return s;
 }
 

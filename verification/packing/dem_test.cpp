@@ -16,6 +16,7 @@
 #include "reference/core/error.hpp"
 #include "reference/packing/dem.hpp"
 #include "reference/particles/particle_set.hpp"
+#include "verification/support/dem_specs.hpp"
 #include "verification/support/scene_text.hpp"
 
 namespace fs = std::filesystem;
@@ -23,20 +24,7 @@ using namespace granrad::dem;
 
 namespace {
 
-// A soft material so that the tests run in seconds (the contact time scales as E^(-2/5)).
-PackSpec soft_spec(int count, double width, std::uint64_t seed = 7) {
-  PackSpec s;
-  s.lo = {0, 0, 0};
-  s.hi = {width, width, 0.2};
-  s.count = count;
-  s.radius = 0.005;
-  s.material = {2500, 5e6, 0.3, 0.5, 0.5};
-  s.seed = seed;
-  s.ke_threshold = 1e-6;
-  s.settle_steps = 500;
-  s.max_time = 5;
-  return s;
-}
+using granrad::testing::soft_spec;
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -95,11 +95,28 @@ void print_transient(std::ostream& out, const Problem& problem, const TransientR
                 tr.heat_window.conv, tr.heat_window.conv_gain, tr.heat_window.conv_loss, tr.outlet_count,
                 tr.outlet_mean_T, tr.outlet_std_T);
   out << b;
+  const PhaseSeconds& ph = tr.phases;
+  std::snprintf(b, sizeof b,
+                "  time loop: %.1f s (gas %.1f, particles %.1f, radiation %.1f, geometry %.1f, motion %.1f, contacts %.1f, "
+                "other %.1f)\n",
+                tr.seconds, ph.gas, ph.particles, ph.radiation, ph.geometry, ph.motion, ph.contacts, ph.other);
+  out << b;
 }
 
 // A scene with particles: the time loop, with its progress line and particle snapshots.
 void run_particles(Problem& problem, OutputDir& dir, const RunInfo& info, bool tty, bool quiet, std::ostream& out) {
   TransientHooks hooks;
+  if (!tty && !quiet) {
+    // Not a terminal (a log file, a batch job): a line every 30 s of wall time instead of the
+    // updated line, so that a long run's log shows it is alive and how far it got.
+    auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+    hooks.progress = [last](double t, double end, double meanT) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - *last < std::chrono::seconds(30)) return;
+      *last = now;
+      std::fprintf(stderr, "  t = %.4g s of at most %.4g s, mean particle surface T %.2f K\n", t, end, meanT);
+    };
+  }
   if (tty) {
     auto last = std::make_shared<std::chrono::steady_clock::time_point>();
     hooks.progress = [last](double t, double end, double meanT) {

@@ -185,6 +185,7 @@ bool recycle_if_out(Problem& p, const LoopSettings& cfg, LoopState& st, std::siz
   st.res.recycled_out += p.shells[s]->enthalpy(ps.r[i], T);
   *c += v[axis] > 0 ? -cfg.length : cfg.length;
   for (int k = 0; k < ps.n_shell; ++k) T[k] = p.scene.motion.inlet_temperature;
+  st.work[s].dTs_dt[i] = 0;  // a new particle: no rate to extrapolate
   st.res.recycled_in += p.shells[s]->enthalpy(ps.r[i], T);
   ++ps.passes[i];
   return true;
@@ -238,7 +239,7 @@ void outlet_statistics(const std::vector<Exit>& exits, double t, TransientResult
 }  // namespace
 
 void SetWork::resize(std::size_t n, int n_shell) {
-  for (auto* v : {&Q0, &H, &Q0r, &Hr, &Q0c, &Hc, &Q0k, &Hk, &Ts_before, &T_lin, &window_sum}) v->assign(n, 0.0);
+  for (auto* v : {&Q0, &H, &Q0r, &Hr, &Q0c, &Hc, &Q0k, &Hk, &Ts_before, &T_lin, &dTs_dt, &window_sum}) v->assign(n, 0.0);
   T_start.assign(n * std::size_t(n_shell), 0.0);
 }
 
@@ -383,7 +384,13 @@ void update_shells(Problem& p, const LoopSettings& cfg, LoopState& st, std::size
   SetWork& w = st.work[s];
   const double theta = p.shells[s]->theta();
   const bool iterate = cfg.newton && cfg.radiation_on;
-  if (iterate) w.T_start = ps.T;  // same size: no allocation
+  if (iterate) {
+    w.T_start = ps.T;  // same size: no allocation
+    // First guess: the theta-weighted surface temperature extrapolated at the last step's rate.
+    // Newton then starts O(h^2) rather than O(h) from the step's solution and needs about two
+    // iterations fewer to the same tolerance; the converged step does not depend on the guess.
+    for (std::size_t i = 0; i < ps.size(); ++i) w.T_lin[i] = w.Ts_before[i] + theta * st.h * w.dTs_dt[i];
+  }
   // Radiation is linearised about T_lin; "implicit" iterates T_lin to the step's own
   // (theta-weighted) surface temperature, i.e. solves the nonlinear step exactly.
   for (int it = 1;; ++it) {
@@ -397,6 +404,7 @@ void update_shells(Problem& p, const LoopSettings& cfg, LoopState& st, std::size
       w.T_lin[i] = Tth;
     }
     st.res.newton_iterations_max = std::max(st.res.newton_iterations_max, it);
+    ++st.res.newton_iterations;
     if (change <= newton_tolerance) break;
     if (it == newton_max_iterations || !std::isfinite(change)) {
       std::ostringstream msg;
@@ -410,7 +418,7 @@ void update_shells(Problem& p, const LoopSettings& cfg, LoopState& st, std::size
 
 void check_and_account(Problem& p, const LoopSettings& cfg, LoopState& st, std::size_t s) {
   auto& ps = p.particles[s];
-  const SetWork& w = st.work[s];
+  SetWork& w = st.work[s];
   const double theta = p.shells[s]->theta();
   MechanismHeat& rate = st.rate;
   for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -427,6 +435,7 @@ void check_and_account(Problem& p, const LoopSettings& cfg, LoopState& st, std::
     }
     // The heat each mechanism delivered in the step, at the scheme's surface temperature.
     const double Tth = theta_surface_T(ps, i, theta, w.Ts_before[i]);
+    w.dTs_dt[i] = (ps.surface_T(i) - w.Ts_before[i]) / st.h;
     ps.Q_rad[i] = w.Q0r[i] - w.Hr[i] * Tth;
     ps.Q_conv[i] = w.Q0c[i] - w.Hc[i] * Tth;
     ps.Q_contact[i] = w.Q0k[i] - w.Hk[i] * Tth;

@@ -63,6 +63,7 @@ struct SetWork {
   std::vector<double> Q0, H, Q0r, Hr, Q0c, Hc, Q0k, Hk;
   std::vector<double> Ts_before;   // [K] surface temperature at the start of the step
   std::vector<double> T_lin;       // [K] the radiation term's linearisation temperature
+  std::vector<double> dTs_dt;      // [K/s] surface temperature rate of the last step (Newton's first guess)
   std::vector<double> T_start;     // [K] all shells at the start of the step (Newton restarts)
   std::vector<double> window_sum;  // [K s] integral of the surface temperature over the window
   void resize(std::size_t n, int n_shell);

@@ -53,6 +53,18 @@ struct GasRunStats {
   double to_particles_J = 0;  // [J] the gas's heat to the particles (its balance), integrated over the steps
 };
 
+// Wall time of the loop's steps over the run [s] (time_loop_steps.hpp, steps 1-10), so that a
+// user sees where a run's time goes. The gas flow and enthalpy updates are also in GasRunStats.
+struct PhaseSeconds {
+  double geometry = 0;   // overlaps and porosity (step 1)
+  double radiation = 0;  // radiation solves and their accounting (step 2)
+  double gas = 0;        // gas flow solves and enthalpy updates (between steps 2 and 3)
+  double contacts = 0;   // contact conductances (step 3) and the walls' contact heat (step 8)
+  double particles = 0;  // surface terms, shell conduction with the Newton iteration, checks (4-7)
+  double motion = 0;     // motion, recycling and the contact search (step 9)
+  double other = 0;      // heat integration, windows, progress and snapshots (8, 10)
+};
+
 struct TransientResult {
   int steps = 0;
   double time = 0;             // [s] reached
@@ -64,6 +76,7 @@ struct TransientResult {
   int radiation_solves = 0;
   int radiation_iterations = 0;  // summed over solves
   int newton_iterations_max = 0;  // most Newton iterations of the implicit coupling in a step
+  std::size_t newton_iterations = 0;  // summed over steps and particle sets
   MechanismHeat heat_last;     // rates of the last step [W]
   MechanismHeat heat_window;   // mean rates over the last window [W]
   MechanismHeat energy;        // time integrals over the run [J]
@@ -80,6 +93,7 @@ struct TransientResult {
   std::size_t outlet_count = 0;
   double outlet_mean_T = 0, outlet_std_T = 0;
   double seconds = 0;          // wall time
+  PhaseSeconds phases;         // its split over the loop's steps
   GasRunStats gas;
 };
 

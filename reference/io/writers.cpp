@@ -104,7 +104,18 @@ void time_section(JsonWriter& j, const Problem& p, const TransientResult& tr) {
   j.value("last_window_change_K", tr.last_window_change);
   j.value("radiation_solves", tr.radiation_solves);
   j.value("radiation_iterations", tr.radiation_iterations);
+  j.value("newton_iterations", tr.newton_iterations);
+  j.value("newton_iterations_max", tr.newton_iterations_max);
   j.value("seconds", tr.seconds);
+  j.begin_object("phases_s");
+  j.value("geometry", tr.phases.geometry);
+  j.value("radiation", tr.phases.radiation);
+  j.value("gas", tr.phases.gas);
+  j.value("contacts", tr.phases.contacts);
+  j.value("particles", tr.phases.particles);
+  j.value("motion", tr.phases.motion);
+  j.value("other", tr.phases.other);
+  j.end_object();
   j.end_object();
 }
 

@@ -46,7 +46,7 @@ struct Column {
   bool transient_gas = false;  // PIMPLE over each particle step instead of the quasi-steady SIMPLE
   int every = 1;               // gas flow solved every N particle steps
   int energy_every = 0;        // between them, the enthalpy alone on the frozen flow every N steps
-  std::string extra;           // more [gas] keys
+  std::string extra{};         // more [gas] keys
   double s() const { return L / n; }
   double R() const { return 0.4 * s(); }
   double a() const { return 4 * pi * R() * R() / (s() * s() * s()); }  // [1/m] sphere area per bed volume
@@ -117,8 +117,8 @@ ColumnRun run_column(const Column& c) {
 TEST_CASE("Schumann bed through the coupled time loop: solid temperatures and first-order convergence",
           "[gas][coupling][exact]") {
   // At t = 200 s: eta = 2.98 at the inlet, xi = 8 at the outlet: the heated zone ends inside the bed.
-  const ColumnRun coarse = run_column({20, 2.0, 200});
-  const ColumnRun fine = run_column({40, 1.0, 200});
+  const ColumnRun coarse = run_column({.n = 20, .dt = 2.0, .end = 200});
+  const ColumnRun fine = run_column({.n = 40, .dt = 1.0, .end = 200});
   INFO("max |theta_s error|: coarse " << coarse.max_error << ", fine " << fine.max_error);
   // The errors are first order in dx (upwind-limited front, vanleer falls to first order at the
   // front's extremum) and in dt (backward Euler, the gas lagging one step): halving both
@@ -135,8 +135,8 @@ TEST_CASE("Schumann bed through the coupled time loop: solid temperatures and fi
 }
 
 TEST_CASE("Schumann bed: the coupled run closes mass and enthalpy; the exchange is O(dt)", "[gas][coupling]") {
-  const ColumnRun coarse = run_column({20, 2.0, 200});
-  const ColumnRun fine = run_column({20, 1.0, 200});
+  const ColumnRun coarse = run_column({.n = 20, .dt = 2.0, .end = 200});
+  const ColumnRun fine = run_column({.n = 20, .dt = 1.0, .end = 200});
   // Each gas solve closes its own balances to its tolerance (1e-9 here; the enthalpy balance
   // of a converged steady solve is exact up to the linear solver's residual).
   CHECK(fine.balance.mass_relative < 1e-8);
@@ -159,8 +159,8 @@ TEST_CASE("Schumann bed: the quasi-steady gas equals the transient gas to the ga
   // solid's and it crosses the bed in 1.5 s, so the two must agree to a few 1e-3 of the
   // temperature step behind the front (the bound 0.01 leaves a factor ~3 for the front, where
   // the transient gas lags by its transit time). Measured: 6.4e-4.
-  const ColumnRun steady = run_column({20, 1.0, 200});
-  Column c{20, 1.0, 200};
+  const ColumnRun steady = run_column({.n = 20, .dt = 1.0, .end = 200});
+  Column c{.n = 20, .dt = 1.0, .end = 200};
   c.transient_gas = true;
   const ColumnRun transient = run_column(c);
   double worst = 0;
@@ -177,8 +177,8 @@ TEST_CASE("Schumann bed: enthalpy-only updates on the frozen flow equal full gas
   // tolerance (1e-9 on the residuals; the bound 1e-6 of the temperature step leaves 1e3 for
   // its propagation over 200 steps). Without the updates the gas would lag the bed by up to 10
   // steps, which changes theta_s by O(0.01-0.1) (the control). Measured: 1.5e-10; control 0.031.
-  const ColumnRun every_step = run_column({20, 1.0, 200});
-  Column c{20, 1.0, 200};
+  const ColumnRun every_step = run_column({.n = 20, .dt = 1.0, .end = 200});
+  Column c{.n = 20, .dt = 1.0, .end = 200};
   c.every = 10;
   c.energy_every = 1;
   const ColumnRun updated = run_column(c);
@@ -207,10 +207,10 @@ TEST_CASE("Schumann bed: a failed steady solve falls back to a transient window"
   // run with the same window and step (the same solves from the same states, up to the
   // solves' tolerance 1e-9; bound 1e-6 as above), and count one fallback per solve.
   // Measured: 9.2e-12.
-  Column c{20, 1.0, 40};
+  Column c{.n = 20, .dt = 1.0, .end = 40};
   c.extra = "relax_u = 0.02\nrelax_h = 0.02\nmax_iterations = 30\nfallback_window = 0.5\nfallback_dt = 0.5\npimple_relax_u = 0.7\n";
   const ColumnRun fallback = run_column(c);
-  Column d{20, 1.0, 40};
+  Column d{.n = 20, .dt = 1.0, .end = 40};
   d.transient_gas = true;  // one PIMPLE step of 0.5 s per coupling, as the fallback's
   d.extra = "max_iterations = 30\nwindow = 0.5\n";
   const ColumnRun pimple = run_column(d);

@@ -25,8 +25,10 @@ BEDS = {
 # The gas's coupling per bed (docs/gas.md, "Quasi-steady coupling", where each choice is measured).
 GAS_COUPLING = {
     "dense": """algorithm = "simple"         # quasi-steady: the dense bed's gas has a steady state (docs/gas.md)
-every = 80                   # the flow every 80 particle steps (40 s; the bed moves 32 mm)
-energy_every = 1             # the enthalpy alone on the frozen flow every step (the particles heat fast)
+every = 160                  # the flow every 160 particle steps (80 s; the bed moves 64 mm): at the
+                             # steady state 0.06 K from every 80 in the outlet mean (docs/gas.md)
+energy_every = 2             # the enthalpy alone on the frozen flow every 2 steps (1 s; the particles
+                             # heat by up to 30 K/s under the hot wall; docs/gas.md)
 tolerance = 1e-2             # outer residuals: against 1e-4 the particles' heat over 100 s changed by
                              # 1e-7 relative at half the iterations (docs/gas.md)
 max_iterations = 500         # a stalled steady solve gives up early ...

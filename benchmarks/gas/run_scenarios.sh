@@ -36,7 +36,7 @@ trap 'rm -rf "$OUT"' EXIT
 CSV=$ROOT/benchmarks/results/gas_scenarios.csv
 [ $QUICK = 1 ] && CSV=$OUT/gas_scenarios.csv
 GIT=$(cd "$ROOT" && git describe --always --dirty 2>/dev/null || echo unknown)
-echo "scene,particles,steps,time_s,steady,wall_s,gas_solves,gas_iterations,gas_seconds,gas_fallbacks,energy_updates,energy_seconds,mass_balance_relative,enthalpy_balance_relative,pressure_drop_Pa,outlet_T_mean_K,outlet_T_std_K,heat_radiation_W,heat_convection_W,git" > "$CSV.tmp"
+echo "scene,particles,steps,time_s,steady,wall_s,gas_solves,gas_iterations,gas_seconds,gas_fallbacks,energy_updates,energy_seconds,mass_balance_relative,enthalpy_balance_relative,pressure_drop_Pa,outlet_T_mean_K,outlet_T_std_K,heat_radiation_W,heat_convection_W,git" > "$OUT/header.csv"
 [[ $JOBS =~ ^[1-9][0-9]*$ ]] || { echo "run_scenarios.sh: --jobs needs a positive integer, got '$JOBS'" >&2; exit 1; }
 run_one() {
   local scene=$1 name run_scene t0 t1 wall
@@ -87,9 +87,12 @@ for scene in "$ROOT"/data/scenes/scenario[234]_*.toml; do
 done
 # A failed run stops the script (set -e) with its own message; its row is then missing.
 for pid in $(jobs -rp); do wait "$pid"; done
+# The CSV is assembled only when every run finished, and moved into place in one step.
+cp "$OUT/header.csv" "$OUT/all.csv"
 for name in "${names[@]}"; do
   [ -f "$OUT/$name.row" ] || { echo "run_scenarios.sh: $name did not finish" >&2; exit 1; }
-  cat "$OUT/$name.row" >> "$CSV.tmp"
+  cat "$OUT/$name.row" >> "$OUT/all.csv"
 done
+cp "$OUT/all.csv" "$CSV.tmp"
 mv "$CSV.tmp" "$CSV"
 /usr/bin/python3 "$ROOT/benchmarks/print_csv.py" "$CSV"

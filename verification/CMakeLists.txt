@@ -71,6 +71,7 @@ include(coupling/avm_tests.cmake)
 include(gas/coupled_tests.cmake)
 include(radiation/mc_tests.cmake)
 include(equivalence/gas_tests.cmake)
+include(radiation/boundary_solver_tests.cmake)
 
 # Documentation checks (verification/docs/): every reference in the repository's text files
 # resolves, and the commands documented in README.md and docs/ still run (against this build).

@@ -24,6 +24,7 @@ DomOptions read_dom_options(const TomlTable& r) {
       r.fail("order", "level-symmetric order must be 2, 4, 6 or 8, got " + std::to_string(d.sn_order));
   }
   d.scheme = get_choice(r, "scheme", d.scheme);
+  d.boundary_solver = get_choice(r, "boundary_solver", d.boundary_solver);
   d.tolerance = require_positive(r, "tolerance", r.get_double("tolerance", d.tolerance));
   d.max_iterations = require_at_least(r, "max_iterations", r.get_int("max_iterations", d.max_iterations), 1);
   return d;

@@ -14,8 +14,15 @@ namespace granrad {
 
 enum class DomQuadrature { fvdom, levelsymmetric };  // radiation.quadrature
 enum class DomScheme { step };                       // radiation.scheme (Eq. 15)
+// radiation.boundary_solver: how the wall radiosities and symmetry-plane intensities are made
+// consistent with the field (dom_sweep.hpp): GMRES on the linear boundary system, or the plain
+// fixed-point (source) iteration.
+enum class DomBoundarySolver { gmres, fixed_point };
 template <> struct EnumNames<DomQuadrature> { static constexpr std::array<const char*, 2> names{"fvdom", "levelsymmetric"}; };
 template <> struct EnumNames<DomScheme> { static constexpr std::array<const char*, 1> names{"step"}; };
+template <> struct EnumNames<DomBoundarySolver> {
+  static constexpr std::array<const char*, 2> names{"gmres", "fixed_point"};
+};
 
 struct DomOptions final : ModelOptions {
   DomQuadrature quadrature = DomQuadrature::fvdom;
@@ -24,8 +31,9 @@ struct DomOptions final : ModelOptions {
   int polar_axis = 2;                // fvdom: 0 x, 1 y, 2 z (OpenFOAM: z)
   int sn_order = 8;                  // levelsymmetric: N of S_N (2, 4, 6, 8)
   DomScheme scheme = DomScheme::step;  // spatial scheme of Eq. 15
-  double tolerance = 1e-8;           // relative change of G between iterations
-  int max_iterations = 1000;
+  DomBoundarySolver boundary_solver = DomBoundarySolver::gmres;
+  double tolerance = 1e-8;           // relative change of G between iterations (a bound on it: gmres)
+  int max_iterations = 1000;         // sweeps of all directions per solve
 };
 
 // The DOM's keys of a [radiation] table (InputError naming the file and the key); the keys of

@@ -1,17 +1,42 @@
 #pragma once
 // Reference Discrete Ordinates solver (Eqs. 11, 14, 15, 19-21): one plain upwind sweep per
 // direction over the Cartesian mesh (step scheme, dom_formulas.hpp), grey diffuse walls and
-// symmetry planes (specular reflection), iterating the wall radiosities and the reflected
-// intensities until G changes by less than the tolerance (relative to max G).
+// symmetry planes (specular reflection), solving for the boundary intensities that are
+// consistent with the field they produce.
 //
-// One iteration (a source iteration on the boundaries; Jacobi, so directions are independent):
-//   1. boundary intensities for every entering direction: walls I_0 = q_out/pi (Eq. 21),
-//      symmetry planes the previous intensity of the mirrored direction;
+// One iteration (= one sweep of all directions; Jacobi, so directions are independent):
+//   1. boundary intensities for every entering direction: walls I_0 = q_out/pi (Eq. 21);
+//      symmetry planes keep the entering intensities set in step 4;
 //   2. sweep every direction (the hot batch, sweep_all);
 //   3. G = sum_d w_d I_d (Eq. 11, accumulate_G);
-//   4. q_in per wall face (Eq. 19), q_out (Eq. 20).
-// Without reflecting boundaries (all walls black, no symmetry) one iteration is exact.
-// Storage: I per direction and cell, contiguous, allocated once at construction.
+//   4. q_in per wall face (Eq. 19), q_out (Eq. 20) and I_0; on symmetry planes the entering
+//      intensity of every direction from the leaving intensity of its mirror image.
+// The boundary state x is what step 1 reads: per wall face its I_0 [W/(m^2 sr)], per symmetry
+// face and entering direction the mirrored intensity. For fixed a, E and wall temperatures
+// the DOM is linear, so one iteration is an affine map x -> T(x) = A x + b and the discrete
+// solution is the fixed point x = T(x), i.e. (I - A) x = b. Two ways to reach it
+// (radiation.boundary_solver, dom_options.hpp):
+// - fixed_point: x <- T(x) until the relative change of G between iterations is at most the
+//   tolerance. The error contracts by the spectral radius of A per iteration, which is close
+//   to 1 for reflecting walls facing each other through a thin medium and for symmetry planes
+//   that a cell's rays cross many times (a slab one cell wide, 0.1 of its thickness, between
+//   symmetry side planes: 296 iterations to 1e-12).
+// - gmres (default): Eigen's GMRES (unsupported IterativeSolvers, no preconditioner) on
+//   (I - A) d = r, r = T(x) - x, matrix-free: each product A v is one iteration with the
+//   sources switched off (E = 0, no wall emission), so one sweep. A cycle is one iteration
+//   for r, at most `restart` GMRES products, and one iteration at x + d that gives the field
+//   and the next residual. It stops when 4 pi max|r| / max G <= tolerance: since the step
+//   scheme without sources makes every intensity a weighted mean (weights <= 1) of its upwind
+//   values, one more iteration could change no G by more than 4 pi max|r| (the direction
+//   weights sum to 4 pi), so this bounds the quantity the fixed point measures. A direct solve
+//   would need one sweep per unknown to build A (one per wall face, for symmetry planes one per
+//   face and entering direction: 294 on the De Beer meshes, 3800 on the default one), where
+//   GMRES needs 3-86 sweeps per solve on the scenes measured (docs/radiation_models.md).
+// Without reflecting boundaries (all walls black, no symmetry) one iteration is exact (A = 0).
+// Iterations counted and limited (max_iterations) are sweeps of all directions in both modes;
+// gmres reports progress after each iteration that gives a field (not after its products).
+// Storage: I per direction and cell, contiguous, allocated once at construction; gmres adds
+// its Krylov basis, (restart + 1) vectors of the boundary unknowns.
 #include <vector>
 
 #include "reference/radiation/dom_options.hpp"
@@ -47,7 +72,8 @@ class DomSweep : public RadiationModel {
   double G_of_cell(std::size_t c) const;
   // Step 1 for one side and one entering direction (index into entering(side)).
   void fill_boundary(int side, std::size_t entering_index);
-  // Step 4 for one row ib of faces of a side.
+  // Step 4 for one row ib of faces of a side (walls: Eqs. 19-21; symmetry: the mirrored
+  // entering intensities).
   void update_wall_row(int side, int ib);
   const std::vector<std::size_t>& entering(int side) const { return entering_[side]; }
   const Mesh& mesh() const { return mesh_; }
@@ -65,12 +91,27 @@ class DomSweep : public RadiationModel {
   std::size_t ncell_;
 
  private:
+  // The boundary state x (see the header): size, and copies between it and the solver's arrays.
+  std::size_t state_size() const;
+  void read_state(double* x) const;
+  void write_state(const double* x);
+  // The two ways of solving; both leave the field of the last iteration and return the stats
+  // with iterations and residual filled.
+  void solve_fixed_point(const double* a, const double* E, RadiationStats& st);
+  void solve_gmres(const double* a, const double* E, RadiationStats& st);
+  // Checks the field of iteration `it` for finite values; returns max |G| [W/m^2].
+  double checked_G_max(int it) const;
+  [[noreturn]] void fail_to_converge(const RadiationStats& st) const;
+
   const Mesh& mesh_;
   const RadiationBoundaries& bnd_;
   DomOptions spec_;
   std::function<void(int, double)> progress_;
   Quadrature quad_;
   bool needs_iteration_;
+  // While true, step 4 leaves out the walls' emission (the linear part A of the map T).
+  bool homogeneous_ = false;
+  std::vector<double> zero_;   // [W/m^3] E = 0 per cell, for the products A v
   std::vector<double> I_;      // [W/(m^2 sr)] direction-major: I_[d * ncell + c]
   std::vector<double> G_old_;  // [W/m^2]
   std::vector<double> dx_, dy_, dz_;  // cell widths [m]

@@ -72,6 +72,7 @@ include(gas/coupled_tests.cmake)
 include(radiation/mc_tests.cmake)
 include(equivalence/gas_tests.cmake)
 include(radiation/boundary_solver_tests.cmake)
+include(cli/reliability_tests.cmake)
 
 # Documentation checks (verification/docs/): every reference in the repository's text files
 # resolves, and the commands documented in README.md and docs/ still run (against this build).

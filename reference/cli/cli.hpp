@@ -7,7 +7,9 @@
 //   granrad stats PACKING.csv --box ... [--periodic AXES] [--region ...] [--gap G] [--out FILE.json]
 //                 [--per-particle FILE.csv] [--quiet]      packing statistics (docs/packing_stats.md)
 // Returns the process exit status: 0 on success, 1 on bad input or a failed solve (one
-// clear message on stderr, no output files), 2 on bad command-line usage.
+// clear message on stderr, no output files), 2 on bad command-line usage, 128 + the signal
+// when SIGINT or SIGTERM stopped a run (staged outputs removed). Outputs are all or nothing,
+// sizes are checked against their limits first (docs/reliability.md).
 #include <ostream>
 #include <string>
 #include <vector>

@@ -1,7 +1,11 @@
 // Reading PACK.toml (pack_spec.hpp; the keys and their ranges: docs/packing.md).
 #include "reference/packing/pack_spec.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "reference/core/format.hpp"
+#include "reference/scene/limits.hpp"
 #include "reference/scene/toml_reader.hpp"
 
 namespace granrad::dem {
@@ -24,12 +28,25 @@ void read_box(const TomlTable& top, PackSpec& s) {
     s.periodic[c - 'x'] = true;
   }
   for (int a = 0; a < 3; ++a) {
+    require_coordinate(b, "min[" + std::to_string(a) + "]", lo[a]);
+    require_coordinate(b, "max[" + std::to_string(a) + "]", hi[a]);
     if (!(hi[a] > lo[a])) b.fail("max", "must exceed min along " + std::string(1, char('x' + a)));
     if (hi[a] - lo[a] < 2 * s.radius * (s.periodic[a] ? 3 : 1))
       b.fail("max", "the box is narrower along " + std::string(1, char('x' + a)) + " than " +
                         (s.periodic[a] ? "three sphere diameters (periodic axis)" : "one sphere diameter"));
   }
   if (s.periodic[s.up]) b.fail("periodic", "the up axis (gravity) cannot be periodic");
+  // The neighbour grid has cells of one diameter over the box and over the initial lattice,
+  // which may reach above it (layers of sites 2.2 radii apart). A box in millimetres with
+  // radii in metres would need ~1e12 cells (and overflow the grid's int index).
+  auto cells_along = [&](int a) { return std::max(1.0, std::floor((hi[a] - lo[a]) / (2 * s.radius))); };
+  const double across = cells_along((s.up + 1) % 3) * cells_along((s.up + 2) % 3);
+  const double layers = std::ceil(s.count / std::max(1.0, std::floor(0.8 * across)));
+  const double cells = across * std::max(cells_along(s.up), 1.1 * layers + 2);
+  if (cells > limits::max_pack_grid_cells)
+    b.fail("max", "the box holds " + show(cells) + " cells of one sphere diameter (radius " + show(s.radius) +
+                      " m); the neighbour grid allows at most " + show(limits::max_pack_grid_cells) +
+                      " (are the box and the radius both in metres?)");
   s.lo = lo;
   s.hi = hi;
   b.finish();
@@ -55,8 +72,13 @@ void read_settle(const TomlTable& top, PackSpec& s) {
   const TomlTable t = top.get_table("settle");
   s.ke_threshold = require_positive(t, "kinetic_energy", t.get_double("kinetic_energy", s.ke_threshold));
   s.settle_steps = require_at_least(t, "steps", t.get_int("steps", s.settle_steps), 1);
+  if (s.settle_steps > limits::max_settle_steps)
+    t.fail("steps", "at most " + std::to_string(limits::max_settle_steps) + ", got " + std::to_string(s.settle_steps));
   s.max_time = require_positive(t, "max_time", t.get_double("max_time", s.max_time));
   s.steps_per_contact = require_at_least(t, "steps_per_contact", t.get_int("steps_per_contact", s.steps_per_contact), 10);
+  if (s.steps_per_contact > limits::max_steps_per_contact)
+    t.fail("steps_per_contact",
+           "at most " + std::to_string(limits::max_steps_per_contact) + ", got " + std::to_string(s.steps_per_contact));
   s.backend = t.get_string("backend", s.backend);
   require_choice(t, "backend", s.backend, {"reference", "openmp"});
   if (t.has("threads")) {
@@ -82,7 +104,11 @@ PackSpec parse_pack_text(const std::string& text, const std::string& source_name
   TomlTable top(root, source_name, "");
   s.title = top.get_string("title", "");
   s.count = require_at_least(top, "count", top.get_int("count"), 1);
+  if (s.count > limits::max_pack_count)
+    top.fail("count", "at most " + std::to_string(limits::max_pack_count) + " spheres, got " + std::to_string(s.count));
   s.radius = require_positive(top, "radius", top.get_double("radius"));
+  if (!(s.radius >= limits::min_length))
+    top.fail("radius", "at least " + show(limits::min_length) + " m, got " + show(s.radius));
   s.seed = std::uint64_t(require_at_least(top, "seed", top.get_int("seed"), 0));
   s.up = axis_of(top, "up", top.get_string("up", "z"));
   s.gravity = require_positive(top, "gravity", top.get_double("gravity", s.gravity));

@@ -3,12 +3,15 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "reference/core/error.hpp"
+#include "reference/core/format.hpp"
+#include "reference/scene/limits.hpp"
 
 namespace granrad {
 
@@ -42,17 +45,51 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+// A decimal number as the packing CSV allows it: [+-] digits [. digits] [(e|E) [+-] digits], at
+// least one digit before the exponent; strtod alone would also take hexadecimal floats,
+// "inf" and "nan".
+bool is_decimal(const std::string& s) {
+  std::size_t i = 0, digits = 0;
+  auto is_digit = [&](std::size_t k) { return k < s.size() && s[k] >= '0' && s[k] <= '9'; };
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  while (is_digit(i)) ++i, ++digits;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    while (is_digit(i)) ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (!is_digit(i)) return false;
+    while (is_digit(i)) ++i;
+  }
+  return i == s.size();
+}
+
 }  // namespace
 
 std::vector<SphereRecord> read_packing_csv(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::is_directory(st)) throw InputError(path, "", "is a directory, not a packing file");
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open the packing file");
+  if (!ec && std::filesystem::is_regular_file(st)) {
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size > limits::max_csv_bytes)
+      throw InputError(path, "",
+                       "the packing file has " + std::to_string(size) + " bytes (at most " +
+                           std::to_string(limits::max_csv_bytes) + ")");
+  }
   std::string line;
   std::size_t lineno = 0;
   // Header (skipping blank lines and '#' comments).
   std::vector<std::string> header;
   while (std::getline(in, line)) {
     ++lineno;
+    // A UTF-8 byte-order mark (some spreadsheet exports write one) is not part of the first column's name.
+    if (lineno == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t\r")] == '#') continue;
     header = split(line);
     break;
@@ -76,6 +113,10 @@ std::vector<SphereRecord> read_packing_csv(const std::string& path) {
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
     ++row;
+    if (double(row) > limits::max_particles)
+      throw InputError(path, "",
+                       "more than " + show(limits::max_particles) + " spheres (row " + std::to_string(row) + ", line " +
+                           std::to_string(lineno) + ")");
     const std::string where = "row " + std::to_string(row) + " (line " + std::to_string(lineno) + ")";
     auto v = split(line);
     if (v.size() != header.size())
@@ -85,15 +126,28 @@ std::vector<SphereRecord> read_packing_csv(const std::string& path) {
       char* end = nullptr;
       errno = 0;
       const double d = std::strtod(s.c_str(), &end);
-      if (s.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(d))
+      if (s.empty() || !is_decimal(s) || *end != '\0' || errno == ERANGE || !std::isfinite(d))
         throw InputError(path, "", where + ": column '" + name + "': not a finite number: '" + s + "'");
       return d;
     };
     SphereRecord rec{number("x"), number("y"), number("z"), number("r"), NAN, -1, row};
     if (!(rec.r > 0)) throw InputError(path, "", where + ": radius r must be positive, got " + v[col["r"]]);
+    // Areas and volumes are r^2 and r^3: a radius of 1e-300 m underflows them to 0.
+    if (!(rec.r >= limits::min_length))
+      throw InputError(path, "",
+                       where + ": radius r = " + v[col["r"]] + " m is below " + show(limits::min_length) + " m");
+    for (const char* c : {"x", "y", "z"})
+      if (!(std::abs(number(c)) <= limits::max_coordinate))
+        throw InputError(path, "",
+                         where + ": column '" + c + "': coordinates must lie within +-" + show(limits::max_coordinate) +
+                             " m, got " + v[col[c]]);
     if (col.count("T")) {
       rec.T = number("T");
       if (!(rec.T > 0)) throw InputError(path, "", where + ": temperature T must be positive [K], got " + v[col["T"]]);
+      if (!(rec.T <= limits::max_temperature))
+        throw InputError(
+            path, "",
+            where + ": temperature T must be at most " + show(limits::max_temperature) + " K, got " + v[col["T"]]);
     }
     if (col.count("id")) {
       const std::string& s = v[col["id"]];

@@ -6,6 +6,7 @@
 
 #include "reference/core/format.hpp"
 #include "reference/mesh/mesh.hpp"
+#include "reference/scene/limits.hpp"
 #include "reference/scene/scene_tables.hpp"
 
 namespace granrad::scene_tables {
@@ -22,10 +23,9 @@ std::vector<double> require_increasing(const TomlTable& t, const std::string& ke
   return f;
 }
 
-// Sizes a 2-core, 24 GiB machine can hold: the DOM stores 8 bytes per cell and direction
-// (48 directions: 384 bytes per cell), so 1e8 cells is already ~40 GB.
-constexpr int max_axis_cells = 1000000;
-constexpr double max_total_cells = 1e8;
+// Sizes a 2-core, 24 GiB machine can hold (limits.hpp): the DOM stores 8 bytes per cell and
+// direction (48 directions: 384 bytes per cell).
+using limits::max_axis_cells;
 
 int axis_cells(const TomlTable& t, const std::string& key, int n) {
   require_at_least(t, key, n, 1);
@@ -42,6 +42,9 @@ std::vector<double> read_axis(const TomlTable& ax, double lo, double hi) {
     return require_increasing(ax, "cells", uniform_faces(lo, hi, axis_cells(ax, "cells", ax.get_int("cells"))));
   if (ax.has("faces")) {
     auto f = ax.get_doubles("faces");
+    if (f.size() > std::size_t(max_axis_cells) + 1)
+      ax.fail("faces",
+              "at most " + std::to_string(max_axis_cells) + " cells per axis, got " + std::to_string(f.size() - 1));
     if (f.size() < 2) ax.fail("faces", "needs at least two face coordinates");
     for (std::size_t i = 1; i < f.size(); ++i)
       if (!(f[i] > f[i - 1])) ax.fail("faces", "coordinates must increase strictly (element " + std::to_string(i) + ")");
@@ -53,12 +56,19 @@ std::vector<double> read_axis(const TomlTable& ax, double lo, double hi) {
   }
   std::vector<AxisSegment> segs;
   double total = 0;
+  long long cells = 0;
   for (const auto& s : ax.get_tables("segments")) {
-    AxisSegment g{require_positive(s, "length", s.get_double("length")),
-                  axis_cells(s, "cells", s.get_int("cells")),
-                  require_positive(s, "grading", s.get_double("grading", 1.0))};
+    AxisSegment g{require_positive(s, "length", s.get_double("length")), axis_cells(s, "cells", s.get_int("cells")),
+                  s.get_double("grading", 1.0)};
+    // Any positive grading: an extreme one is caught by require_increasing below.
+    if (!(g.grading > 0)) s.fail("grading", "must be positive, got " + show(g.grading));
     s.finish();
     total += g.length;
+    // The axis' limit holds for the sum of its segments, checked before any face is made.
+    cells += g.cells;
+    if (cells > max_axis_cells)
+      ax.fail("segments", "at most " + std::to_string(max_axis_cells) + " cells per axis, the segments have " +
+                              std::to_string(cells) + " after segment " + std::to_string(segs.size()));
     segs.push_back(g);
   }
   if (segs.empty()) ax.fail("segments", "needs at least one segment");
@@ -86,7 +96,7 @@ BoundarySpec read_boundary(const TomlTable& t, int side, const Box& domain) {
   if (t.has("temperature") && t.has("temperature_profile"))
     t.fail("temperature_profile", "give only one of 'temperature' and 'temperature_profile'");
   if (t.has("temperature")) {
-    b.temperature = require_nonnegative(t, "temperature", t.get_double("temperature"));
+    b.temperature = require_temperature(t, "temperature", t.get_double("temperature"), true);
   } else {
     auto pr = t.get_table("temperature_profile");
     const std::string ax = pr.get_string("axis");
@@ -96,6 +106,10 @@ BoundarySpec read_boundary(const TomlTable& t, int side, const Box& domain) {
       pr.fail("axis", "must lie in the wall's plane (the wall is normal to " + ax + ")");
     b.profile = pr.get_doubles("coefficients");
     if (b.profile.empty() || b.profile.size() > 8) pr.fail("coefficients", "needs 1 to 8 coefficients c0, c1, ...");
+    for (std::size_t i = 0; i < b.profile.size(); ++i)
+      if (std::abs(b.profile[i]) > limits::max_magnitude)
+        pr.fail("coefficients[" + std::to_string(i) + "]",
+                "magnitude at most " + show(limits::max_magnitude) + ", got " + show(b.profile[i]));
     pr.finish();
     // The profile must stay positive over the wall (checked at 65 points, ends included).
     const double lo = domain.lo[b.profile_axis], hi = domain.hi[b.profile_axis];
@@ -103,6 +117,9 @@ BoundarySpec read_boundary(const TomlTable& t, int side, const Box& domain) {
       const double x = lo + (hi - lo) * k / 64.0;
       if (!(b.temperature_at(x) > 0))
         t.fail("temperature_profile", "T(" + show(x) + ") = " + show(b.temperature_at(x)) + " K is not positive");
+      if (!(b.temperature_at(x) <= limits::max_temperature))
+        t.fail("temperature_profile", "T(" + show(x) + ") = " + show(b.temperature_at(x)) + " K exceeds " +
+                                          show(limits::max_temperature) + " K");
     }
   }
   b.emissivity = require_emissivity(t, "emissivity", t.get_double("emissivity"));
@@ -112,7 +129,7 @@ BoundarySpec read_boundary(const TomlTable& t, int side, const Box& domain) {
   }
   if (t.has("patch")) {
     for (const auto& p : t.get_tables("patch")) {
-      WallPatch w{read_box(p, domain), require_nonnegative(p, "temperature", p.get_double("temperature")),
+      WallPatch w{read_box(p, domain), require_temperature(p, "temperature", p.get_double("temperature"), true),
                   require_emissivity(p, "emissivity", p.get_double("emissivity", b.emissivity))};
       // A patch is a rectangle on its wall: flat along the wall's axis, at the wall.
       const int a = side_axis(side);
@@ -151,6 +168,10 @@ Conductivity read_conductivity(const TomlTable& t, const std::string& key) {
   } else {
     k.coeffs = {require_positive(t, key, t.get_double(key))};
   }
+  for (std::size_t i = 0; i < k.coeffs.size(); ++i)
+    if (std::abs(k.coeffs[i]) > limits::max_magnitude)
+      t.fail(key, "coefficient " + std::to_string(i) + ": magnitude at most " + show(limits::max_magnitude) + ", got " +
+                      show(k.coeffs[i]));
   return k;
 }
 
@@ -158,9 +179,16 @@ void read_domain(const TomlTable& top, Scene& s) {
   auto d = top.get_table("domain");
   s.domain.lo = d.get_vec3("min");
   s.domain.hi = d.get_vec3("max");
-  for (int a = 0; a < 3; ++a)
+  for (int a = 0; a < 3; ++a) {
+    require_coordinate(d, "min[" + std::to_string(a) + "]", s.domain.lo[a]);
+    require_coordinate(d, "max[" + std::to_string(a) + "]", s.domain.hi[a]);
     if (!(s.domain.hi[a] > s.domain.lo[a]))
       d.fail("max", std::string("must exceed min along ") + axis_names[a]);
+    // Cell volumes and areas are products of widths: a 1e-200 m box underflows them to 0.
+    if (!(s.domain.hi[a] - s.domain.lo[a] >= limits::min_length))
+      d.fail("max", std::string("the extent along ") + axis_names[a] + " is " + show(s.domain.hi[a] - s.domain.lo[a]) +
+                        " m; at least " + show(limits::min_length) + " m");
+  }
   d.finish();
 }
 
@@ -188,7 +216,9 @@ void read_mesh(const TomlTable& top, Scene& s) {
   }
   m.finish();  // with all three axis tables given, mesh.cells is unused: an error
   const double total = double(s.faces[0].size() - 1) * double(s.faces[1].size() - 1) * double(s.faces[2].size() - 1);
-  if (total > max_total_cells) m.fail("", "too many cells: " + show(total) + " (at most " + show(max_total_cells) + ")");
+  if (total > limits::max_total_cells)
+    m.fail("",
+           "too many cells: " + show(total) + " (at most " + show(limits::max_total_cells) + ", docs/reliability.md)");
 }
 
 void read_boundaries(const TomlTable& top, Scene& s) {
@@ -204,11 +234,11 @@ void read_medium(const TomlTable& top, Scene& s) {
   if (!top.has("medium")) return;
   auto m = top.get_table("medium");
   s.medium.absorption = require_nonnegative(m, "absorption", m.get_double("absorption", 0.0));
-  s.medium.temperature = require_nonnegative(m, "temperature", m.get_double("temperature", 0.0));
+  s.medium.temperature = require_temperature(m, "temperature", m.get_double("temperature", 0.0), true);
   if (m.has("region")) {
     for (const auto& r : m.get_tables("region")) {
       MediumRegion g{read_box(r, s.domain), require_nonnegative(r, "absorption", r.get_double("absorption")),
-                     require_nonnegative(r, "temperature", r.get_double("temperature"))};
+                     require_temperature(r, "temperature", r.get_double("temperature"), true)};
       r.finish();
       s.medium.regions.push_back(g);
     }

@@ -8,6 +8,7 @@
 
 #include "reference/core/error.hpp"
 #include "reference/core/format.hpp"
+#include "reference/scene/limits.hpp"
 #include "reference/scene/scene_tables.hpp"
 
 namespace granrad::scene_tables {
@@ -67,7 +68,12 @@ void read_spheres(const TomlTable& t, const std::filesystem::path& base, Particl
     std::size_t row = 0;
     for (const auto& v : t.get_rows("spheres", 4)) {
       ++row;
-      if (!(v[3] > 0)) t.fail("spheres[" + std::to_string(row - 1) + "]", "radius must be positive");
+      const std::string key = "spheres[" + std::to_string(row - 1) + "]";
+      if (!(v[3] > 0)) t.fail(key, "radius must be positive");
+      // Areas and volumes are r^2 and r^3: a radius of 1e-200 m underflows them to 0.
+      if (!(v[3] >= limits::min_length))
+        t.fail(key, "radius " + show(v[3]) + " m is below " + show(limits::min_length) + " m");
+      for (int a = 0; a < 3; ++a) require_coordinate(t, key + "[" + std::to_string(a) + "]", v[std::size_t(a)]);
       ps.spheres.push_back({v[0], v[1], v[2], v[3], NAN, -1, row});
     }
     if (ps.spheres.empty()) t.fail("spheres", "no spheres given");
@@ -85,7 +91,7 @@ ParticleSetSpec read_particles(const TomlTable& t, const std::filesystem::path& 
   if (all_have_T && !t.has("temperature")) {
     ps.temperature = 0;
   } else {
-    ps.temperature = require_positive(t, "temperature", t.get_double("temperature"));
+    ps.temperature = require_temperature(t, "temperature", t.get_double("temperature"));
   }
   ps.n_shell = require_at_least(t, "n_shell", t.get_int("n_shell", 40), 1);
   if (ps.n_shell > 10000) t.fail("n_shell", "at most 10000, got " + std::to_string(ps.n_shell));
@@ -123,15 +129,20 @@ void read_motion(const TomlTable& top, Scene& s) {
   auto m = top.get_table("motion");
   s.motion.recycle = m.get_bool("recycle", false);
   if (s.motion.recycle)
-    s.motion.inlet_temperature = require_positive(m, "inlet_temperature", m.get_double("inlet_temperature"));
+    s.motion.inlet_temperature = require_temperature(m, "inlet_temperature", m.get_double("inlet_temperature"));
   m.finish();
 }
 
 void read_particle_sets(const TomlTable& top, const std::filesystem::path& base, Scene& s) {
   if (!top.has("particles")) return;
   int index = 0;
-  for (const auto& t : top.get_tables("particles"))
+  double total = 0;
+  for (const auto& t : top.get_tables("particles")) {
     s.particles.push_back(read_particles(t, base, s.domain, index++, s.motion.recycle, s.motion.inlet_temperature));
+    total += double(s.particles.back().spheres.size());
+    if (total > limits::max_particles)
+      t.fail("", "the sets have " + show(total) + " spheres up to here (at most " + show(limits::max_particles) + ")");
+  }
 }
 
 void check_particle_sets(const TomlTable& top, const Scene& s) {
@@ -181,11 +192,15 @@ void read_time(const TomlTable& top, Scene& s) {
   }
   if (t.has("output_times")) {
     s.time.output_times = t.get_doubles("output_times");
+    if (s.time.output_times.size() > std::size_t(limits::max_output_times))
+      t.fail("output_times", "at most " + std::to_string(limits::max_output_times) + " times (one file each), got " +
+                                 std::to_string(s.time.output_times.size()));
     for (double x : s.time.output_times)
       if (!(x > 0 && x <= s.time.end)) t.fail("output_times", "times must lie in (0, end], got " + show(x));
   }
   if (s.time.dt > s.time.end) t.fail("dt", "larger than the end time");
-  if (s.time.end / s.time.dt > 1e8) t.fail("dt", "more than 1e8 steps");
+  if (s.time.end / s.time.dt > limits::max_time_steps)
+    t.fail("dt", "more than 1e8 steps (end / dt = " + show(s.time.end / s.time.dt) + ")");
   t.finish();
 }
 

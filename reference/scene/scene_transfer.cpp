@@ -14,7 +14,7 @@ namespace {
 // The gas state of [gas] or of one of its regions (the caller finishes the table).
 GasState read_gas_state(const TomlTable& t) {
   GasState g;
-  g.temperature = require_positive(t, "temperature", t.get_double("temperature"));
+  g.temperature = require_temperature(t, "temperature", t.get_double("temperature"));
   g.velocity = t.has("velocity") ? t.get_vec3("velocity") : std::array<double, 3>{0, 0, 0};
   g.conductivity = require_positive(t, "conductivity", t.get_double("conductivity"));
   g.viscosity = require_positive(t, "viscosity", t.get_double("viscosity"));
@@ -89,14 +89,14 @@ GasBoundarySpec read_gas_boundary(const TomlTable& t, GasBoundarySpec b) {
   switch (b.kind) {
     case GasBoundaryKind::inlet:
       b.velocity = require_positive(t, "velocity", t.get_double("velocity"));
-      b.temperature = require_positive(t, "temperature", t.get_double("temperature"));
+      b.temperature = require_temperature(t, "temperature", t.get_double("temperature"));
       break;
     case GasBoundaryKind::outlet:  // backflow enters at this temperature (default: the initial gas's)
-      b.temperature = require_positive(t, "temperature", t.get_double("temperature", b.temperature));
+      b.temperature = require_temperature(t, "temperature", t.get_double("temperature", b.temperature));
       break;
     case GasBoundaryKind::wall:
       b.isothermal = t.has("temperature");
-      if (b.isothermal) b.temperature = require_positive(t, "temperature", t.get_double("temperature"));
+      if (b.isothermal) b.temperature = require_temperature(t, "temperature", t.get_double("temperature"));
       break;
     case GasBoundaryKind::symmetry: break;
   }
@@ -175,7 +175,7 @@ void read_gas(const TomlTable& top, Scene& s, const FamilyReader& family) {
         }
       }
     } else if (s.gas.flows()) {
-      s.gas.temperature = require_positive(g, "temperature", g.get_double("temperature"));
+      s.gas.temperature = require_temperature(g, "temperature", g.get_double("temperature"));
       read_gas_boundaries(g, s);
     }
     g.finish();

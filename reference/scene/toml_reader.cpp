@@ -1,12 +1,16 @@
 #include "reference/scene/toml_reader.hpp"
 
+#include <toml++/toml.h>
+
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "reference/core/error.hpp"
 #include "reference/core/format.hpp"
+#include "reference/scene/limits.hpp"
 
 namespace granrad {
 
@@ -176,14 +180,36 @@ void TomlTable::finish() const {
 
 double require_positive(const TomlTable& t, const std::string& key, double v) {
   if (!(v > 0)) t.fail(key, "must be positive, got " + show(v));
+  if (v < limits::min_magnitude || v > limits::max_magnitude)
+    t.fail(key, "must lie in [" + show(limits::min_magnitude) + ", " + show(limits::max_magnitude) + "] (powers of " +
+                    show(v) + " over- or underflow a double), got " + show(v));
   return v;
 }
 double require_nonnegative(const TomlTable& t, const std::string& key, double v) {
   if (!(v >= 0)) t.fail(key, "must be non-negative, got " + show(v));
+  if (v != 0 && (v < limits::min_magnitude || v > limits::max_magnitude))
+    t.fail(key, "must be 0 or lie in [" + show(limits::min_magnitude) + ", " + show(limits::max_magnitude) +
+                    "] (powers of " + show(v) + " over- or underflow a double), got " + show(v));
+  return v;
+}
+double require_temperature(const TomlTable& t, const std::string& key, double v, bool zero_allowed) {
+  if (zero_allowed ? !(v >= 0) : !(v > 0))
+    t.fail(key, std::string("must be ") + (zero_allowed ? "non-negative" : "positive") + ", got " + show(v));
+  if (v > limits::max_temperature) {
+    const double emitted = 5.670374419e-8 * v * v * v * v;  // sigma T^4 [W/m^2]
+    t.fail(key, "at most " + show(limits::max_temperature) + " K (sigma T^4 " +
+                    (std::isfinite(emitted) ? "= " + show(emitted) + " W/m^2" : std::string("overflows a double")) +
+                    "), got " + show(v));
+  }
   return v;
 }
 double require_emissivity(const TomlTable& t, const std::string& key, double v) {
   if (!(v > 0 && v <= 1)) t.fail(key, "emissivity must be in (0, 1], got " + show(v));
+  return v;
+}
+double require_coordinate(const TomlTable& t, const std::string& key, double v) {
+  if (!(std::abs(v) <= limits::max_coordinate))
+    t.fail(key, "coordinates must lie within +-" + show(limits::max_coordinate) + " m, got " + show(v));
   return v;
 }
 int require_at_least(const TomlTable& t, const std::string& key, int v, int lo) {
@@ -199,7 +225,70 @@ const std::string& require_choice(const TomlTable& t, const std::string& key, co
   t.fail(key, "unknown value '" + v + "'; valid: " + list);
 }
 
+namespace {
+// The deepest nesting in a TOML text, found without parsing it: the parts of a dotted key
+// (dots in one run of key characters) and the brackets and braces open at once, outside
+// strings and comments. A conservative bound on how deep the parser will recurse.
+struct Nesting {
+  int depth = 0;
+  std::size_t line = 0;
+};
+Nesting toml_nesting(const std::string& text) {
+  Nesting worst;
+  std::size_t line = 1;
+  int open = 0, dots = 0;
+  auto note = [&](int d) {
+    if (d > worst.depth) worst = {d, line};
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      dots = 0;
+    } else if (c == '#') {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (c == '"' || c == '\'') {
+      // Skip a string: basic or literal, single-line or multi-line (""" or '''); an
+      // unterminated one ends the scan of its line (the parser reports it).
+      const std::size_t w = text.compare(i, 3, std::string(3, c)) == 0 ? 3 : 1;
+      std::size_t j = i + w;
+      while (j < text.size() && text.compare(j, w, std::string(w, c)) != 0) {
+        if (text[j] == '\n') {
+          if (w == 1) break;
+          ++line;
+        }
+        if (c == '"' && text[j] == '\\') {  // an escaped character, e.g. \" (or a line-ending backslash)
+          if (j + 1 < text.size() && text[j + 1] == '\n') ++line;
+          ++j;
+        }
+        ++j;
+      }
+      if (j < text.size() && text[j] == '\n')
+        i = j - 1;  // the newline is counted above
+      else
+        i = std::min(text.size(), j + w) - 1;
+    } else if (c == '[' || c == '{') {
+      note(++open);
+      dots = 0;
+    } else if (c == ']' || c == '}') {
+      open = std::max(0, open - 1);
+      dots = 0;
+    } else if (c == '=' || c == ',') {
+      dots = 0;
+    } else if (c == '.') {
+      note(open + ++dots + 1);
+    }
+  }
+  return worst;
+}
+}  // namespace
+
 toml::table parse_toml_text(const std::string& text, const std::string& source_name) {
+  const Nesting n = toml_nesting(text);
+  if (n.depth > limits::max_toml_depth)
+    throw InputError(source_name, "",
+                     "line " + std::to_string(n.line) + ": keys or values nested " + std::to_string(n.depth) +
+                         " levels deep (at most " + std::to_string(limits::max_toml_depth) + ")");
   try {
     return toml::parse(text, source_name);
   } catch (const toml::parse_error& e) {
@@ -210,12 +299,27 @@ toml::table parse_toml_text(const std::string& text, const std::string& source_n
   }
 }
 
-std::string read_text_file(const std::string& path, const std::string& what) {
+std::string read_text_file(const std::string& path, const std::string& what, std::size_t max_bytes) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::is_directory(st)) throw InputError(path, "", "is a directory, not " + what);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open " + what);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  if (!ec && std::filesystem::is_regular_file(st)) {
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size > max_bytes)
+      throw InputError(path, "",
+                       what + " has " + std::to_string(size) + " bytes (at most " + std::to_string(max_bytes) + ")");
+  }
+  // Read in blocks so that a pipe or device without a size also stops at the limit.
+  std::string text;
+  char block[65536];
+  while (in.read(block, sizeof block) || in.gcount() > 0) {
+    text.append(block, std::size_t(in.gcount()));
+    if (text.size() > max_bytes)
+      throw InputError(path, "", what + " is larger than " + std::to_string(max_bytes) + " bytes");
+  }
+  return text;
 }
 
 }  // namespace granrad

@@ -3,6 +3,8 @@
 // every key that is read is recorded, and finish() rejects the keys nobody read (an unused
 // scene key is an error, never silently ignored). Errors are InputError naming the file
 // and the full dotted key.
+#include <toml++/toml.h>
+
 #include <array>
 #include <memory>
 #include <optional>
@@ -10,9 +12,8 @@
 #include <string>
 #include <vector>
 
-#include <toml++/toml.h>
-
 #include "reference/core/enum_names.hpp"
+#include "reference/scene/limits.hpp"
 
 namespace granrad {
 
@@ -53,14 +54,23 @@ class TomlTable {
 };
 
 // Parses TOML text; a syntax error is an InputError naming `source_name`, the line and column.
+// Text nested deeper than limits::max_toml_depth is rejected before parsing (the parser
+// recurses per level).
 toml::table parse_toml_text(const std::string& text, const std::string& source_name);
-// The whole of a text file; an InputError naming `path` when it cannot be opened.
-// `what` names the file's role in the message ("the scene file", "the PACK file").
-std::string read_text_file(const std::string& path, const std::string& what);
+// The whole of a text file; an InputError naming `path` when it cannot be opened, is a
+// directory, or is larger than `max_bytes`. `what` names the file's role in the message ("the
+// scene file", "the PACK file").
+std::string read_text_file(const std::string& path, const std::string& what,
+                           std::size_t max_bytes = limits::max_toml_bytes);
 
-// Value checks with the standard messages.
+// Value checks with the standard messages. Positive magnitudes must lie in
+// [limits::min_magnitude, limits::max_magnitude] (docs/reliability.md).
 double require_positive(const TomlTable& t, const std::string& key, double v);     // v > 0
 double require_nonnegative(const TomlTable& t, const std::string& key, double v);  // v >= 0
+// A temperature [K]: > 0 (or >= 0 when `zero_allowed`) and at most limits::max_temperature.
+double require_temperature(const TomlTable& t, const std::string& key, double v, bool zero_allowed = false);
+// A coordinate [m]: |v| <= limits::max_coordinate.
+double require_coordinate(const TomlTable& t, const std::string& key, double v);
 double require_emissivity(const TomlTable& t, const std::string& key, double v);   // 0 < v <= 1
 int require_at_least(const TomlTable& t, const std::string& key, int v, int lo);
 // The choice must be one of `valid`; the message lists them.

@@ -1,6 +1,5 @@
 #include "reference/cli/cli.hpp"
 
-#include <pthread.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -109,18 +108,8 @@ struct Cooperative {
 template <class Commit>
 void commit_outputs(Commit&& commit) {
   poll_interrupt();
-  sigset_t block, old;
-  sigemptyset(&block);
-  sigaddset(&block, SIGINT);
-  sigaddset(&block, SIGTERM);
-  ::pthread_sigmask(SIG_BLOCK, &block, &old);
-  try {
-    commit();
-  } catch (...) {
-    ::pthread_sigmask(SIG_SETMASK, &old, nullptr);
-    throw;
-  }
-  ::pthread_sigmask(SIG_SETMASK, &old, nullptr);
+  const TerminationSignalsHeld held;
+  commit();
 }
 
 // The files `run` writes for a scene (snapshot names as run_particles makes them).

@@ -66,26 +66,26 @@ void make_staging(const fs::path& staging, const std::string& given, const std::
 
 }  // namespace
 
+TerminationSignalsHeld::TerminationSignalsHeld() {
+  sigset_t block;
+  sigemptyset(&block);
+  sigaddset(&block, SIGINT);
+  sigaddset(&block, SIGTERM);
+  ::pthread_sigmask(SIG_BLOCK, &block, &old_);
+}
+
+TerminationSignalsHeld::~TerminationSignalsHeld() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+
 void OutputDir::check(const fs::path& target, const std::vector<std::string>& names, const std::string& option) {
   const fs::path t = normalised(target, option);
   check_names(t, target.string(), names, option);
   const fs::path staging = staging_path(t, target.string(), option);
   // The probe directory lives for microseconds; SIGINT and SIGTERM wait until it is gone, so
   // that a program ended by one leaves nothing behind.
-  sigset_t block, old;
-  sigemptyset(&block);
-  sigaddset(&block, SIGINT);
-  sigaddset(&block, SIGTERM);
-  ::pthread_sigmask(SIG_BLOCK, &block, &old);
-  try {
-    make_staging(staging, target.string(), option);
-  } catch (...) {
-    ::pthread_sigmask(SIG_SETMASK, &old, nullptr);
-    throw;
-  }
+  const TerminationSignalsHeld held;
+  make_staging(staging, target.string(), option);
   std::error_code ec;
   fs::remove_all(staging, ec);
-  ::pthread_sigmask(SIG_SETMASK, &old, nullptr);
 }
 
 OutputDir::OutputDir(const fs::path& target, const std::vector<std::string>& names, const std::string& option)

@@ -17,7 +17,23 @@
 #include <string>
 #include <vector>
 
+#include <csignal>
+
 namespace granrad {
+
+// While alive, SIGINT and SIGTERM are held back (blocked for the calling thread, delivered when
+// it ends), so that a step which must not be cut short (moving outputs into place, a probe
+// directory that must not be left behind) completes before the signal is handled.
+class TerminationSignalsHeld {
+ public:
+  TerminationSignalsHeld();
+  ~TerminationSignalsHeld();
+  TerminationSignalsHeld(const TerminationSignalsHeld&) = delete;
+  TerminationSignalsHeld& operator=(const TerminationSignalsHeld&) = delete;
+
+ private:
+  sigset_t old_;
+};
 
 class OutputDir {
  public:

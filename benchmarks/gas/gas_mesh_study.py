@@ -2,7 +2,7 @@
 """What the gas mesh does to the coupled scenario results: the paper's 6200 cells against a
 mesh refined twice in every direction (49 600 cells), for the particles of a run as they are.
 
-    gas_mesh_study.py GRANRAD RUN_DIR SCENE [--out CSV] [--refine 2]
+    gas_mesh_study.py GRANRAD RUN_DIR SCENE [--out CSV] [--refine 2] [--steps 10] [--fallback-window S]
 
 RUN_DIR is the output directory of a run of SCENE (e.g. data/scenes/scenario4_dense.toml run to
 its steady state); its particles.csv gives every sphere's position and surface temperature. The
@@ -25,7 +25,7 @@ import sys
 import tempfile
 
 
-def frozen_scene(scene_text, packing, refine, steps):
+def frozen_scene(scene_text, packing, refine, steps, fallback_window=0.0):
     t = scene_text
     t = re.sub(r'^packing = ".*"', f'packing = "{packing}"', t, flags=re.M)
     t = re.sub(r"^velocity = \[.*\]( *#.*)?$", "velocity = [0.0, 0.0, 0.0]", t, count=1, flags=re.M)
@@ -44,6 +44,11 @@ def frozen_scene(scene_text, packing, refine, steps):
     for key in ("fallback_window", "fallback_dt", "pimple_relax_u"):
         t = re.sub(rf"^{key} = .*\n", "", t, flags=re.M)
     t = re.sub(r"^max_iterations = .*$", "max_iterations = 4000", t, flags=re.M)
+    if fallback_window > 0:
+        # Where the gas on this mesh has no steady state that SIMPLE finds, a transient window
+        # from the last solution stands in for the steady solve (as in the scenes).
+        t = re.sub(r"^max_iterations = .*$", "max_iterations = 500\n"
+                   f"fallback_window = {fallback_window:g}\nfallback_dt = 0.05\npimple_relax_u = 0.6", t, flags=re.M)
     if refine > 1:
         t = re.sub(r"^x = \{ cells = (\d+) \}", lambda m: f"x = {{ cells = {int(m.group(1)) * refine} }}", t, flags=re.M)
         t = re.sub(r"^z = \{ cells = (\d+) \}", lambda m: f"z = {{ cells = {int(m.group(1)) * refine} }}", t, flags=re.M)
@@ -71,6 +76,8 @@ def main():
                                                   "gas_mesh_study.csv"))
     ap.add_argument("--refine", type=int, default=2)
     ap.add_argument("--steps", type=int, default=10, help="frozen steps (film and gas iterations)")
+    ap.add_argument("--fallback-window", type=float, default=0.0,
+                    help="[s] a failed steady solve is replaced by this much transient gas (0: it stops the study)")
     a = ap.parse_args()
     work = tempfile.mkdtemp()
     packing = os.path.join(work, "frozen.csv")
@@ -93,7 +100,7 @@ def main():
     out_rows = []
     for refine in (1, a.refine):
         scene = os.path.join(work, f"frozen_r{refine}.toml")
-        open(scene, "w").write(frozen_scene(text, packing, refine, a.steps))
+        open(scene, "w").write(frozen_scene(text, packing, refine, a.steps, a.fallback_window))
         out = os.path.join(work, f"out_r{refine}")
         r = subprocess.run([a.granrad, "run", scene, "--out", out, "--quiet"], capture_output=True, text=True)
         if r.returncode != 0:
@@ -102,15 +109,17 @@ def main():
         g, h = d["gas"], d["particles"]["heat_last_step"]
         cells = d["mesh"]["cells"] if isinstance(d["mesh"].get("cells"), int) else None
         rows = rows_of(os.path.join(out, "particles.csv"))
-        out_rows.append([refine, cells, g["iterations"], round(g["seconds"], 2), "%.6g" % h["convection_W"],
+        out_rows.append([refine, cells, g["iterations"], g.get("fallbacks", 0), round(g["seconds"], 2),
+                         "%.6g" % h["convection_W"],
                          "%.6g" % h["convection_gained_W"], "%.6g" % h["convection_lost_W"]] +
                         ["%.6g" % q for q in rows] +
                         ["%.5g" % g["pressure_drop_Pa"], "%.6g" % g["enthalpy_out_W"], "%.3g" % g["mass_balance_relative"],
                          git])
-        print(f"refine {refine}: {g['iterations']} outer iterations, {g['seconds']:.1f} s, convection "
+        print(f"refine {refine}: {g['iterations']} outer iterations, {g.get('fallbacks', 0)} fallbacks, "
+              f"{g['seconds']:.1f} s, convection "
               f"{h['convection_W']:.2f} W, rows {', '.join('%.2f' % q for q in rows)} W", file=sys.stderr)
     with open(a.out, "w") as f:
-        f.write("refine,cells,gas_iterations,gas_seconds,Q_conv_W,Q_conv_gained_W,Q_conv_lost_W,"
+        f.write("refine,cells,gas_iterations,gas_fallbacks,gas_seconds,Q_conv_W,Q_conv_gained_W,Q_conv_lost_W,"
                 "Q_conv_row1_W,Q_conv_row2_W,Q_conv_row3_W,Q_conv_row4_W,Q_conv_row5_W,pressure_drop_Pa,"
                 "enthalpy_out_W,mass_balance_relative,git\n")
         for r in out_rows:

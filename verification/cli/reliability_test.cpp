@@ -14,9 +14,11 @@
 
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -47,7 +49,8 @@ struct Outcome {
 // `nobody`: when this test runs as root, the program runs as user and group 65534, so that
 // permissions apply. A program still running after `timeout` s is killed (status -1).
 Outcome exec_granrad(const fs::path& cwd, const fs::path& io, const std::vector<std::string>& args,
-                     const std::function<void(pid_t)>& watch = {}, bool nobody = false, double timeout = 50) {
+                     const std::function<void(pid_t)>& watch = {}, bool nobody = false, double timeout = 50,
+                     const fs::path& exe_path = {}) {
   const fs::path out = io / "stdout", err = io / "stderr";
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();
@@ -61,13 +64,16 @@ Outcome exec_granrad(const fs::path& cwd, const fs::path& io, const std::vector<
     if (nobody && ::geteuid() == 0) {
       if (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(122);
     }
-    const char* exe = std::getenv("GRANRAD_EXE") ? std::getenv("GRANRAD_EXE") : GRANRAD_EXE;
+    const char* exe = !exe_path.empty()          ? exe_path.c_str()
+                      : std::getenv("GRANRAD_EXE") ? std::getenv("GRANRAD_EXE")
+                                                   : GRANRAD_EXE;
     std::vector<std::string> a{exe};
     a.insert(a.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (auto& s : a) argv.push_back(s.data());
     argv.push_back(nullptr);
     ::execv(exe, argv.data());
+    ::dprintf(2, "exec of %s failed: %s\n", exe, std::strerror(errno));
     ::_exit(123);
   }
   Outcome r;
@@ -288,13 +294,20 @@ TEST_CASE("reliability: a writable --out inside a read-only parent", "[cli][reli
   fs::permissions(d.cwd / "ro" / "out", fs::perms::all);
   fs::permissions(d.cwd / "ro", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
                                     fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
-  const Outcome ok = exec_granrad(d.cwd, d.io, {"run", "s.toml", "--out", "ro/out", "-q"}, {}, true);
+  // The program itself is copied into the (world-readable) case directory: the build tree may lie
+  // under a directory user 65534 cannot enter (a checkout in /root).
+  const char* built = std::getenv("GRANRAD_EXE") ? std::getenv("GRANRAD_EXE") : GRANRAD_EXE;
+  const fs::path exe = d.root.path / "granrad";
+  fs::copy_file(built, exe, fs::copy_options::overwrite_existing);
+  fs::permissions(exe, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
+                           fs::perms::others_exec);
+  const Outcome ok = exec_granrad(d.cwd, d.io, {"run", "s.toml", "--out", "ro/out", "-q"}, {}, true, 50, exe);
   INFO("stderr: " << ok.err);
   CHECK(ok.status == 0);
   CHECK(fs::exists(d.cwd / "ro" / "out" / "summary.json"));
   CHECK(fs::exists(d.cwd / "ro" / "out" / "cells.vtk"));
   // A new directory in the read-only parent cannot be made: refused before computing.
-  const Outcome no = exec_granrad(d.cwd, d.io, {"run", "s.toml", "--out", "ro/new", "-q"}, {}, true);
+  const Outcome no = exec_granrad(d.cwd, d.io, {"run", "s.toml", "--out", "ro/new", "-q"}, {}, true, 50, exe);
   INFO("stderr: " << no.err);
   CHECK(no.status == 1);
   CHECK(contains(no.err, "ro/new: key '--out': cannot write there"));
